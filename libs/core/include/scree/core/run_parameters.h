@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// Everything the solver needs from a case besides the particles. Parsed from the case file
+// by sphprep, stored in the scene file as JSON, read back by sphrun. SI units throughout.
+#include <array>
+#include <string>
+#include <vector>
+
+namespace scree {
+
+class ConfigNode;
+
+struct MaterialParameters {
+  std::string name = "sand";
+  double density = 0;          // rho0, kg/m^3
+  double youngs_modulus = 0;   // E, Pa
+  double poisson_ratio = 0;    // nu
+  double friction_angle = 0;   // phi, rad
+  double cohesion = 0;         // c, Pa
+  double dilatancy_angle = 0;  // psi, rad (only 0 is modelled)
+  // Yield surface (see libs/solver/include/scree/solver/materials.h): elastic,
+  // mohr_coulomb_j2 (the seed's sqrt(J2) <= c + P tan phi), drucker_prager_plane_strain
+  // (Bui 2008 constants), drucker_prager_compression (cone through MC compression corners).
+  std::string model = "drucker_prager_compression";
+
+  double shearModulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+};
+
+struct RunParameters {
+  std::string case_name;
+  std::string case_hash;  // hash of the case text with overrides
+  std::string case_text;  // the case text itself, so a scene says where it came from
+
+  double particle_spacing = 0;  // dp, m
+  std::string kernel = "cubic_spline";
+  double smoothing_ratio = 1.2;  // h / dp
+
+  MaterialParameters material;
+  // Pressure P = K (rho/rho0 - 1). "lithostatic": K = factor * rho0 * |g| * max_height (the
+  // seed's choice, factor 50); "elastic": K = E / (3 (1 - 2 nu)) (Bui 2008).
+  std::string pressure_model = "lithostatic";
+  double pressure_factor = 50;
+  double max_height = 0;     // H_max of the fills, m (set by sphprep)
+  double bulk_modulus = 0;   // K, Pa, resolved from the above by resolveBulkModulus()
+
+  double viscosity_alpha = 0.1;  // Monaghan artificial viscosity
+  double viscosity_beta = 0.0;
+  double viscosity_epsilon = 0.01;
+  // Artificial stress (Gray, Monaghan & Swift 2001) on tensile principal stresses; 0 is off.
+  double artificial_stress = 0.0;
+
+  std::string integrator = "predictor_corrector";
+  double cfl = 0.2;           // C in dt = C h / (c + |v|max)
+  double force_cfl = 0.25;    // C in dt = C sqrt(h / |a|max)
+  double start_time = 0;      // s
+  double end_time = 0;        // s
+  double output_interval = 0; // s
+  std::array<double, 3> gravity{0, 0, -9.81};
+
+  // Guards (SPEC/issue: stop with a diagnosis, never silently).
+  std::array<double, 3> domain_min{0, 0, 0}, domain_max{0, 0, 0};  // set by sphprep
+  double density_band = 0.5;    // |rho/rho0 - 1| above this stops the run
+  double min_time_step = 1e-9;  // s; a smaller stable step stops the run
+  // Sand whose speed is below this counts as at rest (for stop time and diagnostics).
+  double rest_speed = 0.005;  // m/s
+
+  std::vector<std::string> wall_names;
+
+  double kernelSupportRadius() const;  // 2h for both kernels
+  double smoothingLength() const { return smoothing_ratio * particle_spacing; }
+  // Fastest elastic wave, sqrt((K + 4 mu / 3) / rho0) (SPEC section 3).
+  double soundSpeed() const;
+};
+
+// Reads the physics and time sections of a case (material, pressure, kernel, viscosity,
+// time, gravity, guards, dp). Geometry sections are read by the geometry library.
+RunParameters parseRunParameters(const ConfigNode& root);
+// Fills in bulk_modulus from pressure_model; needs max_height for "lithostatic".
+void resolveBulkModulus(RunParameters& p);
+
+std::string toJson(const RunParameters& p);
+RunParameters runParametersFromJson(const std::string& json, const std::string& file);
+
+}  // namespace scree

@@ -1,0 +1,452 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "scree/core/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "scree/core/error.h"
+
+namespace scree {
+
+class ConfigContext {
+ public:
+  std::string file;
+  std::string text;
+  std::set<std::string> used;  // dotted paths read by the program
+  bool bare_numbers_are_si = false;  // the case declared `units: SI`
+};
+
+namespace {
+
+std::string formatSi(double v, const Dimension& d) {
+  std::ostringstream s;
+  if (d == dim::kAngle)
+    s << v * 180.0 / 3.14159265358979323846 << " deg";
+  else {
+    s << v;
+    if (!(d == dim::kNone)) s << ' ' << exampleUnit(d);
+  }
+  return s.str();
+}
+
+void checkBounds(const ConfigNode& n, std::string_view key, double v, const Dimension& d,
+                 const Bounds& b) {
+  const bool low = b.lo_open ? !(v > b.lo) : !(v >= b.lo);
+  if (low || !(v <= b.hi)) {
+    std::string range;
+    if (std::isfinite(b.lo) && std::isfinite(b.hi))
+      range = "between " + formatSi(b.lo, d) + " and " + formatSi(b.hi, d);
+    else if (std::isfinite(b.lo))
+      range = std::string(b.lo_open ? "greater than " : "at least ") + formatSi(b.lo, d);
+    else
+      range = "at most " + formatSi(b.hi, d);
+    n.fail(key, "value " + formatSi(v, d) + " is out of range: it must be " + range);
+  }
+}
+
+std::vector<std::string> splitDotted(std::string_view s) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : s) {
+    if (c == '.') {
+      parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  parts.push_back(cur);
+  return parts;
+}
+
+bool isIndex(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+void applyOverride(YAML::Node root, const std::string& assignment, const std::string& file) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(file, 0, assignment,
+                     "--set expects KEY=VALUE with a dotted key, e.g. --set material.phi=32deg");
+  const auto parts = splitDotted(assignment.substr(0, eq));
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, 0, assignment.substr(0, eq),
+                     "--set value is not valid YAML: " + std::string(e.what()));
+  }
+  // Walk with copies of handles: yaml-cpp nodes are references into the same tree.
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+    YAML::Node cur = chain.back();
+    YAML::Node next;
+    if (cur.IsSequence() && isIndex(parts[k])) {
+      const auto idx = std::stoul(parts[k]);
+      if (idx >= cur.size())
+        throw InputError(file, 0, assignment.substr(0, eq),
+                         "--set index " + parts[k] + " is past the end of a list of " +
+                             std::to_string(cur.size()));
+      next = cur[idx];
+    } else {
+      next = cur[parts[k]];
+    }
+    chain.push_back(next);
+  }
+  YAML::Node last = chain.back();
+  if (last.IsSequence() && isIndex(parts.back())) {
+    const auto idx = std::stoul(parts.back());
+    if (idx >= last.size())
+      throw InputError(file, 0, assignment.substr(0, eq), "--set index past the end of the list");
+    last[idx] = value;
+  } else {
+    last[parts.back()] = value;
+  }
+}
+
+void collectKeys(const YAML::Node& node, const std::string& path,
+                 std::vector<std::pair<std::string, int>>& out) {
+  if (node.IsMap()) {
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      const std::string p = path.empty() ? key : path + "." + key;
+      out.emplace_back(p, it->first.Mark().line + 1);
+      collectKeys(it->second, p, out);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      collectKeys(node[i], path + "." + std::to_string(i), out);
+  }
+}
+
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+}  // namespace
+
+ConfigNode::ConfigNode(std::shared_ptr<ConfigContext> ctx, std::shared_ptr<YAML::Node> node,
+                       std::string path)
+    : ctx_(std::move(ctx)), node_(std::move(node)), path_(std::move(path)) {}
+ConfigNode::~ConfigNode() = default;
+ConfigNode::ConfigNode(const ConfigNode&) = default;
+ConfigNode& ConfigNode::operator=(const ConfigNode&) = default;
+
+const std::string& ConfigNode::file() const { return ctx_->file; }
+
+std::string ConfigNode::keyPath(std::string_view key) const {
+  if (key.empty()) return path_;
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+int ConfigNode::line(std::string_view key) const {
+  if (!key.empty() && node_->IsMap()) {
+    for (auto it = node_->begin(); it != node_->end(); ++it)
+      if (it->first.as<std::string>() == key) return it->first.Mark().line + 1;
+  }
+  const int l = node_->Mark().line;
+  return l >= 0 ? l + 1 : 0;
+}
+
+void ConfigNode::fail(std::string_view key, const std::string& message) const {
+  const int l = line(key);
+  throw InputError(ctx_->file + (l == 0 && !key.empty() && has(key) ? " (--set)" : ""), l,
+                   keyPath(key), message);
+}
+
+bool ConfigNode::has(std::string_view key) const {
+  return node_->IsMap() && (*node_)[std::string(key)].IsDefined() &&
+         !(*node_)[std::string(key)].IsNull();
+}
+
+std::shared_ptr<YAML::Node> ConfigNode::get(std::string_view key) const {
+  if (!node_->IsMap()) {
+    if (node_->IsNull() || !node_->IsDefined()) return nullptr;
+    fail({}, "expected a map of keys here");
+  }
+  YAML::Node n = (*node_)[std::string(key)];
+  ctx_->used.insert(keyPath(key));
+  if (!n.IsDefined() || n.IsNull()) return nullptr;
+  return std::make_shared<YAML::Node>(n);
+}
+
+std::vector<std::string> ConfigNode::keys() const {
+  std::vector<std::string> out;
+  if (node_->IsMap())
+    for (auto it = node_->begin(); it != node_->end(); ++it)
+      out.push_back(it->first.as<std::string>());
+  return out;
+}
+
+ConfigNode ConfigNode::child(std::string_view key) const {
+  auto n = get(key);
+  if (!n) fail(key, "required section is missing");
+  if (!n->IsMap()) fail(key, "expected a map of keys");
+  return ConfigNode(ctx_, n, keyPath(key));
+}
+
+std::optional<ConfigNode> ConfigNode::optionalChild(std::string_view key) const {
+  if (!has(key)) return std::nullopt;
+  return child(key);
+}
+
+std::vector<ConfigNode> ConfigNode::list(std::string_view key) const {
+  auto n = get(key);
+  if (!n) fail(key, "required list is missing");
+  if (!n->IsSequence()) fail(key, "expected a list (lines starting with '- ')");
+  std::vector<ConfigNode> out;
+  for (std::size_t i = 0; i < n->size(); ++i) {
+    auto item = std::make_shared<YAML::Node>((*n)[i]);
+    ConfigNode c(ctx_, item, keyPath(key) + "." + std::to_string(i));
+    if (!item->IsMap()) c.fail({}, "each list entry must be a map of keys");
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::optional<double> ConfigNode::optionalQuantity(std::string_view key, const Dimension& d,
+                                                   Bounds b) const {
+  auto n = get(key);
+  if (!n) return std::nullopt;
+  if (!n->IsScalar()) fail(key, "expected a value with a unit, e.g. '1 " + exampleUnit(d) + "'");
+  const std::string text = n->as<std::string>();
+  std::string reason;
+  auto q = parseQuantity(text, &reason);
+  if (!q) fail(key, reason);
+  if (q->dimension == dim::kNone && ctx_->bare_numbers_are_si && !(d == dim::kNone)) {
+    // `units: SI` lets a bare number stand for SI, and for degrees where an angle is meant.
+    if (d == dim::kAngle) q->si_value *= 3.14159265358979323846 / 180.0;
+    q->dimension = d;
+  }
+  if (!(q->dimension == d)) {
+    if (q->dimension == dim::kNone)
+      fail(key, "'" + text + "' needs a unit of " + d.str() + ", e.g. '" + text + " " +
+                    exampleUnit(d) + "'");
+    fail(key, "'" + text + "' has unit of " + q->dimension.str() + " but " + d.str() +
+                  " is expected (e.g. " + exampleUnit(d) + ")");
+  }
+  checkBounds(*this, key, q->si_value, d, b);
+  return q->si_value;
+}
+
+double ConfigNode::quantity(std::string_view key, const Dimension& d, Bounds b) const {
+  auto v = optionalQuantity(key, d, b);
+  if (!v) fail(key, "required value is missing (e.g. '" + std::string(key) + ": 1 " +
+                        exampleUnit(d) + "')");
+  return *v;
+}
+
+double ConfigNode::quantity(std::string_view key, const Dimension& d, double si_default,
+                            Bounds b) const {
+  auto v = optionalQuantity(key, d, b);
+  return v ? *v : si_default;
+}
+
+std::array<double, 3> ConfigNode::vector3(std::string_view key, const Dimension& d,
+                                          std::array<double, 3> si_default) const {
+  if (!has(key)) {
+    get(key);
+    return si_default;
+  }
+  return vector3(key, d);
+}
+
+std::array<double, 3> ConfigNode::vector3(std::string_view key, const Dimension& d) const {
+  auto n = get(key);
+  if (!n) fail(key, "required vector is missing (e.g. '0 0 -9.81 " + exampleUnit(d) + "')");
+  std::vector<std::string> parts;
+  if (n->IsSequence()) {
+    for (std::size_t i = 0; i < n->size(); ++i) parts.push_back((*n)[i].as<std::string>());
+  } else if (n->IsScalar()) {
+    std::istringstream s(n->as<std::string>());
+    std::string w;
+    std::vector<std::string> words;
+    while (s >> w) words.push_back(w);
+    // "x y z unit": numbers then one unit for all
+    std::string unit;
+    if (words.size() == 4) {
+      unit = words[3];
+      words.pop_back();
+    }
+    for (auto& word : words) parts.push_back(word + (unit.empty() ? "" : " " + unit));
+  }
+  if (parts.size() != 3) fail(key, "expected three components, e.g. '0 0 -9.81 m/s^2'");
+  // A unit written only on the last component applies to all three.
+  std::string reason;
+  auto last = parseQuantity(parts[2], &reason);
+  if (!last) fail(key, reason);
+  std::array<double, 3> out{};
+  for (int c = 0; c < 3; ++c) {
+    auto q = parseQuantity(parts[static_cast<std::size_t>(c)], &reason);
+    if (!q) fail(key, reason);
+    if (q->dimension == dim::kNone && last->dimension == dim::kNone && ctx_->bare_numbers_are_si) {
+      q->dimension = d;
+      if (d == dim::kAngle) q->si_value *= 3.14159265358979323846 / 180.0;
+    }
+    if (q->dimension == dim::kNone && !(last->dimension == dim::kNone)) {
+      auto unit_only = parts[2].substr(parts[2].find_first_not_of("+-0123456789.eE"));
+      q = parseQuantity(parts[static_cast<std::size_t>(c)] + " " + unit_only, &reason);
+      if (!q) fail(key, reason);
+    }
+    if (!(q->dimension == d))
+      fail(key, "component " + std::to_string(c) + " has unit of " + q->dimension.str() +
+                    " but " + d.str() + " is expected (e.g. " + exampleUnit(d) + ")");
+    out[static_cast<std::size_t>(c)] = q->si_value;
+  }
+  return out;
+}
+
+double ConfigNode::number(std::string_view key, Bounds b) const {
+  auto n = get(key);
+  if (!n) fail(key, "required number is missing");
+  double v = 0;
+  try {
+    v = n->as<double>();
+  } catch (const YAML::Exception&) {
+    fail(key, "expected a plain number, got '" + n->as<std::string>("?") + "'");
+  }
+  if (!std::isfinite(v)) fail(key, "expected a finite number");
+  checkBounds(*this, key, v, dim::kNone, b);
+  return v;
+}
+
+double ConfigNode::number(std::string_view key, double fallback, Bounds b) const {
+  if (!has(key)) {
+    get(key);
+    return fallback;
+  }
+  return number(key, b);
+}
+
+long ConfigNode::integer(std::string_view key, long fallback, Bounds b) const {
+  auto n = get(key);
+  if (!n) return fallback;
+  long v = 0;
+  try {
+    v = n->as<long>();
+  } catch (const YAML::Exception&) {
+    fail(key, "expected a whole number, got '" + n->as<std::string>("?") + "'");
+  }
+  checkBounds(*this, key, static_cast<double>(v), dim::kNone, b);
+  return v;
+}
+
+bool ConfigNode::boolean(std::string_view key, bool fallback) const {
+  auto n = get(key);
+  if (!n) return fallback;
+  try {
+    return n->as<bool>();
+  } catch (const YAML::Exception&) {
+    fail(key, "expected true or false");
+  }
+}
+
+std::string ConfigNode::string(std::string_view key) const {
+  auto n = get(key);
+  if (!n) fail(key, "required value is missing");
+  if (!n->IsScalar()) fail(key, "expected a single value");
+  return n->as<std::string>();
+}
+
+std::string ConfigNode::string(std::string_view key, std::string fallback) const {
+  auto n = get(key);
+  if (!n) return fallback;
+  if (!n->IsScalar()) fail(key, "expected a single value");
+  return n->as<std::string>();
+}
+
+namespace {
+std::string joinNames(std::initializer_list<std::string_view> names) {
+  std::string s;
+  for (auto n : names) s += (s.empty() ? "" : ", ") + std::string(n);
+  return s;
+}
+}  // namespace
+
+std::string ConfigNode::choice(std::string_view key,
+                               std::initializer_list<std::string_view> names) const {
+  const std::string v = string(key);
+  for (auto n : names)
+    if (n == v) return v;
+  fail(key, "unknown name '" + v + "'; valid names are: " + joinNames(names));
+}
+
+std::string ConfigNode::choice(std::string_view key, std::initializer_list<std::string_view> names,
+                               std::string fallback) const {
+  if (!has(key)) {
+    get(key);
+    return fallback;
+  }
+  return choice(key, names);
+}
+
+CaseFile CaseFile::load(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", "cannot open the case file (does it exist?)");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return fromString(buf.str(), path, overrides);
+}
+
+CaseFile CaseFile::fromString(const std::string& text, const std::string& name,
+                              const std::vector<std::string>& overrides) {
+  CaseFile c;
+  c.ctx_ = std::make_shared<ConfigContext>();
+  c.ctx_->file = name;
+  c.ctx_->text = text;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(name, e.mark.line + 1, "", "malformed YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(name, 0, "", std::string("malformed YAML: ") + e.what());
+  }
+  if (!root.IsDefined() || root.IsNull())
+    throw InputError(name, 0, "", "the case file is empty; see cases/*/case.yaml for examples");
+  if (!root.IsMap())
+    throw InputError(name, root.Mark().line + 1, "",
+                     "a case file is a map of sections (material:, solver:, ...)");
+  for (const auto& o : overrides) {
+    applyOverride(root, o, name);
+    c.ctx_->text += "\n# --set " + o;
+  }
+  c.root_ = std::make_shared<YAML::Node>(root);
+  // Every case states its units: `units: SI` (bare numbers are SI, angles in degrees) or
+  // `units: explicit` (every quantity carries its unit).
+  const std::string units = c.root().choice("units", {"SI", "explicit"});
+  c.ctx_->bare_numbers_are_si = units == "SI";
+  return c;
+}
+
+ConfigNode CaseFile::root() const { return ConfigNode(ctx_, root_, ""); }
+const std::string& CaseFile::path() const { return ctx_->file; }
+const std::string& CaseFile::text() const { return ctx_->text; }
+
+std::string CaseFile::hash() const {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(fnv1a(ctx_->text)));
+  return buf;
+}
+
+void CaseFile::requireAllUsed() const {
+  std::vector<std::pair<std::string, int>> all;
+  collectKeys(*root_, "", all);
+  for (const auto& [path, line] : all) {
+    if (ctx_->used.count(path)) continue;
+    throw InputError(ctx_->file, line, path,
+                     "unknown key (misspelt, or not used by this kind of entry); "
+                     "remove it or check the case file reference in README.md");
+  }
+}
+
+}  // namespace scree

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "scree/core/run_parameters.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "scree/core/config.h"
+#include "scree/core/error.h"
+
+namespace scree {
+
+double RunParameters::kernelSupportRadius() const { return 2.0 * smoothingLength(); }
+
+double RunParameters::soundSpeed() const {
+  const double mu = material.shearModulus();
+  return std::sqrt((bulk_modulus + 4.0 * mu / 3.0) / material.density);
+}
+
+RunParameters parseRunParameters(const ConfigNode& root) {
+  RunParameters p;
+  p.case_name = root.string("name");
+  p.particle_spacing = root.quantity("dp", dim::kLength, Bounds::positive());
+
+  const ConfigNode m = root.child("material");
+  auto& mat = p.material;
+  mat.name = m.string("name", "sand");
+  mat.density = m.quantity("rho", dim::kDensity, Bounds::positive());
+  mat.youngs_modulus = m.quantity("E", dim::kPressure, Bounds::positive());
+  mat.poisson_ratio = m.number("nu", Bounds{-1.0, 0.5, true});
+  if (mat.poisson_ratio >= 0.5) m.fail("nu", "must be below 0.5");
+  mat.friction_angle = m.quantity("phi", dim::kAngle, Bounds{0.0, 1.5533430342749532});  // 89 deg
+  mat.cohesion = m.quantity("cohesion", dim::kPressure, 0.0, Bounds::nonNegative());
+  mat.dilatancy_angle = m.quantity("dilatancy", dim::kAngle, 0.0, Bounds::closed(0.0, 0.0));
+  mat.model = m.choice("model",
+                       {"elastic", "mohr_coulomb_j2", "drucker_prager_plane_strain",
+                        "drucker_prager_compression"},
+                       mat.model);
+
+  if (auto pr = root.optionalChild("pressure")) {
+    p.pressure_model = pr->choice("model", {"lithostatic", "elastic"}, p.pressure_model);
+    p.pressure_factor = pr->number("factor", p.pressure_factor, Bounds::positive());
+  }
+  if (auto k = root.optionalChild("kernel")) {
+    p.kernel = k->choice("name", {"cubic_spline", "wendland_c2"}, p.kernel);
+    p.smoothing_ratio = k->number("h_over_dp", p.smoothing_ratio, Bounds::closed(0.8, 3.0));
+  }
+  if (auto v = root.optionalChild("viscosity")) {
+    p.viscosity_alpha = v->number("alpha", p.viscosity_alpha, Bounds::closed(0, 10));
+    p.viscosity_beta = v->number("beta", p.viscosity_beta, Bounds::closed(0, 10));
+    p.artificial_stress = v->number("artificial_stress", p.artificial_stress, Bounds::closed(0, 1));
+  }
+  const ConfigNode t = root.child("time");
+  p.integrator = t.choice("integrator", {"predictor_corrector"}, p.integrator);
+  p.cfl = t.number("cfl", p.cfl, Bounds{0.0, 1.0, true});
+  p.force_cfl = t.number("force_cfl", p.force_cfl, Bounds{0.0, 1.0, true});
+  p.start_time = t.quantity("start", dim::kTime, 0.0, Bounds::nonNegative());
+  p.end_time = t.quantity("end", dim::kTime, Bounds::positive());
+  if (!(p.end_time > p.start_time))
+    t.fail("end", "the end time must come after the start time (" +
+                      std::to_string(p.start_time) + " s)");
+  p.output_interval = t.quantity("output_interval", dim::kTime, Bounds::positive());
+  p.gravity = root.vector3("gravity", dim::kAcceleration, p.gravity);
+
+  if (auto g = root.optionalChild("guards")) {
+    p.density_band = g->number("density_band", p.density_band, Bounds{0.0, 10.0, true});
+    p.min_time_step = g->quantity("min_time_step", dim::kTime, p.min_time_step, Bounds::positive());
+    p.rest_speed = g->quantity("rest_speed", dim::kSpeed, p.rest_speed, Bounds::positive());
+  }
+  return p;
+}
+
+void resolveBulkModulus(RunParameters& p) {
+  if (p.pressure_model == "elastic") {
+    p.bulk_modulus = p.material.youngs_modulus / (3.0 * (1.0 - 2.0 * p.material.poisson_ratio));
+  } else {
+    const double g = std::sqrt(p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] +
+                               p.gravity[2] * p.gravity[2]);
+    if (!(p.max_height > 0) || !(g > 0))
+      throw Error("pressure model 'lithostatic' needs gravity and a fill of positive height");
+    p.bulk_modulus = p.pressure_factor * p.material.density * g * p.max_height;
+  }
+}
+
+namespace {
+using nlohmann::json;
+}
+
+std::string toJson(const RunParameters& p) {
+  const auto& m = p.material;
+  json j = {
+      {"case_name", p.case_name},
+      {"case_hash", p.case_hash},
+      {"case_text", p.case_text},
+      {"particle_spacing", p.particle_spacing},
+      {"kernel", p.kernel},
+      {"smoothing_ratio", p.smoothing_ratio},
+      {"material",
+       {{"name", m.name},
+        {"density", m.density},
+        {"youngs_modulus", m.youngs_modulus},
+        {"poisson_ratio", m.poisson_ratio},
+        {"friction_angle", m.friction_angle},
+        {"cohesion", m.cohesion},
+        {"dilatancy_angle", m.dilatancy_angle},
+        {"model", m.model}}},
+      {"pressure_model", p.pressure_model},
+      {"pressure_factor", p.pressure_factor},
+      {"max_height", p.max_height},
+      {"bulk_modulus", p.bulk_modulus},
+      {"viscosity_alpha", p.viscosity_alpha},
+      {"viscosity_beta", p.viscosity_beta},
+      {"viscosity_epsilon", p.viscosity_epsilon},
+      {"artificial_stress", p.artificial_stress},
+      {"integrator", p.integrator},
+      {"cfl", p.cfl},
+      {"force_cfl", p.force_cfl},
+      {"start_time", p.start_time},
+      {"end_time", p.end_time},
+      {"output_interval", p.output_interval},
+      {"gravity", p.gravity},
+      {"domain_min", p.domain_min},
+      {"domain_max", p.domain_max},
+      {"density_band", p.density_band},
+      {"min_time_step", p.min_time_step},
+      {"rest_speed", p.rest_speed},
+      {"wall_names", p.wall_names},
+  };
+  return j.dump(1);
+}
+
+RunParameters runParametersFromJson(const std::string& text, const std::string& file) {
+  RunParameters p;
+  try {
+    const json j = json::parse(text);
+    const auto& m = j.at("material");
+    p.case_name = j.at("case_name");
+    p.case_hash = j.at("case_hash");
+    p.case_text = j.at("case_text");
+    p.particle_spacing = j.at("particle_spacing");
+    p.kernel = j.at("kernel");
+    p.smoothing_ratio = j.at("smoothing_ratio");
+    p.material.name = m.at("name");
+    p.material.density = m.at("density");
+    p.material.youngs_modulus = m.at("youngs_modulus");
+    p.material.poisson_ratio = m.at("poisson_ratio");
+    p.material.friction_angle = m.at("friction_angle");
+    p.material.cohesion = m.at("cohesion");
+    p.material.dilatancy_angle = m.at("dilatancy_angle");
+    p.material.model = m.at("model");
+    p.pressure_model = j.at("pressure_model");
+    p.pressure_factor = j.at("pressure_factor");
+    p.max_height = j.at("max_height");
+    p.bulk_modulus = j.at("bulk_modulus");
+    p.viscosity_alpha = j.at("viscosity_alpha");
+    p.viscosity_beta = j.at("viscosity_beta");
+    p.viscosity_epsilon = j.at("viscosity_epsilon");
+    p.artificial_stress = j.at("artificial_stress");
+    p.integrator = j.at("integrator");
+    p.cfl = j.at("cfl");
+    p.force_cfl = j.at("force_cfl");
+    p.start_time = j.at("start_time");
+    p.end_time = j.at("end_time");
+    p.output_interval = j.at("output_interval");
+    p.gravity = j.at("gravity");
+    p.domain_min = j.at("domain_min");
+    p.domain_max = j.at("domain_max");
+    p.density_band = j.at("density_band");
+    p.min_time_step = j.at("min_time_step");
+    p.rest_speed = j.at("rest_speed");
+    p.wall_names = j.at("wall_names").get<std::vector<std::string>>();
+  } catch (const json::exception& e) {
+    throw FormatError(file, std::string("run parameters are unreadable: ") + e.what());
+  }
+  return p;
+}
+
+}  // namespace scree

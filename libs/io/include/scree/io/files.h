@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// HDF5 scene, frame and checkpoint files. Every file carries a format version, the kind of
+// file and the case it came from, and is written to a temporary name in the same folder and
+// renamed when complete, so a crash at any moment leaves the previous file intact.
+#include <string>
+#include <vector>
+
+#include "scree/core/particle_set.h"
+#include "scree/core/run_parameters.h"
+
+namespace scree::io {
+
+// Bump when the layout changes; a file of another version is a FormatError naming both.
+inline constexpr int kFormatVersion = 1;
+
+struct Scene {
+  RunParameters params;
+  ParticleSet particles;  // every field of the set
+};
+
+struct FrameInfo {
+  int index = 0;     // 0, 1, 2, ... in output order
+  double time = 0;   // simulated time, s
+  long step = 0;     // solver step count
+};
+
+struct Frame {
+  FrameInfo info;
+  RunParameters params;   // the run's parameters (case name, hash and text included)
+  ParticleSet particles;  // the fields marked in_frames
+};
+
+// What the solver needs, beyond the particles, to continue bit-identically.
+struct Checkpoint {
+  FrameInfo last_frame;           // the last frame written before this checkpoint
+  double time = 0;                // simulated time of the state, s
+  long step = 0;
+  double next_output_time = 0;    // s
+  std::vector<double> solver_state;  // opaque numbers the solver saves (e.g. last dt)
+  RunParameters params;
+  ParticleSet particles;  // the fields marked in_checkpoint
+};
+
+void writeScene(const std::string& path, const Scene& scene);
+Scene readScene(const std::string& path);
+
+void writeFrame(const std::string& path, const FrameInfo& info, const RunParameters& params,
+                const ParticleSet& particles);
+Frame readFrame(const std::string& path);
+
+void writeCheckpoint(const std::string& path, const Checkpoint& checkpoint);
+Checkpoint readCheckpoint(const std::string& path);
+
+// The frame files of a frames folder (frame_NNNNN.h5), sorted by index.
+std::vector<std::string> listFrames(const std::string& folder);
+std::string frameFileName(int index);  // "frame_00012.h5"
+
+// One XDMF file that opens the whole time series in ParaView (the frames listed, as
+// Polyvertex grids with every in_frames field as an attribute). Written atomically.
+void writeXdmfSeries(const std::string& xdmf_path, const std::vector<std::string>& frame_files,
+                     const std::vector<FrameInfo>& infos, const std::vector<std::size_t>& counts,
+                     const std::vector<FieldSpec>& fields);
+
+}  // namespace scree::io
