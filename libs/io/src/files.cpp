@@ -1,0 +1,476 @@
+// SPDX-License-Identifier: Apache-2.0
+// Scene, frame and checkpoint files. Layout of format version 1 (every file kind):
+//
+//   /                         root group, attributes:
+//     scree_format_version    int32, kFormatVersion
+//     file_kind               string, "scene" | "frame" | "checkpoint"
+//     case_name, case_hash    string, from RunParameters
+//     particle_count          uint64, rows of every /particles dataset
+//     checksum                uint64, FNV-1a 64 over everything below (see digest())
+//     frame_index, time, step             frames only (int32, float64 s, int64)
+//     time, step, next_output_time,       checkpoints only (float64 s, int64, float64 s)
+//     last_frame_index, last_frame_time, last_frame_step
+//   /run_parameters           scalar fixed-length string dataset: toJson(RunParameters).
+//                             A dataset, not an attribute, because the case text it holds can
+//                             exceed HDF5's 64 KiB object-header limit for attributes.
+//   /solver_state             checkpoints only: 1-D float64, opaque numbers of the solver
+//   /particles                group; attribute field_names = the field names joined by '\n',
+//                             in ParticleSet order (HDF5 lists links by name, not by order)
+//     <field>                 one 2-D dataset [particle_count, components] per field, row i
+//                             = particle i, so ParaView/XDMF read vectors and tensors whole.
+//                             float64 (IEEE LE) or int32 (LE); attributes unit, type
+//                             ("float64" | "int32"), components, in_frames, in_checkpoint
+//                             (int32 0/1), enough to rebuild the FieldSpec.
+//
+// The checksum covers the attribute values, the parameters text, the solver state and the
+// particle bytes, so a flipped bit anywhere that HDF5 itself does not notice still fails the
+// read instead of returning a wrong number. Files are written with the 1.8 object-header
+// format (which carries HDF5's own metadata checksums), contiguous datasets and no object
+// timestamps, so equal data gives byte-identical files.
+#include "scree/io/files.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <new>
+
+#include "h5.h"
+#include "scree/core/error.h"
+#include "scree/io/atomic_file.h"
+
+namespace scree::io {
+namespace {
+
+namespace fs = std::filesystem;
+using h5::Handle;
+
+constexpr const char* kScene = "scene";
+constexpr const char* kFrame = "frame";
+constexpr const char* kCheckpoint = "checkpoint";
+constexpr int kMaxComponents = 64;
+
+// Everything in a file besides the particle data, one struct for all kinds; the fields a
+// kind does not use stay zero and are neither written nor read.
+struct Header {
+  std::string kind;
+  std::string case_name, case_hash;
+  std::uint64_t count = 0;
+  std::int32_t frame_index = 0;     // frames
+  double time = 0;                  // frames and checkpoints
+  std::int64_t step = 0;            // frames and checkpoints
+  double next_output_time = 0;      // checkpoints
+  FrameInfo last_frame;             // checkpoints
+};
+
+// One field as stored: interleaved [particle][component].
+struct FieldData {
+  FieldSpec spec;
+  std::vector<double> f64;
+  std::vector<std::int32_t> i32;
+};
+
+struct Contents {
+  Header header;
+  std::string params_json;
+  std::vector<double> solver_state;  // checkpoints
+  std::vector<FieldData> fields;
+};
+
+// ---------------------------------------------------------------------------------- checksum
+
+class Fnv1a {
+ public:
+  void bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h_ = (h_ ^ p[i]) * 0x100000001b3ULL;
+  }
+  template <class T>
+  void value(const T& v) {
+    bytes(&v, sizeof v);
+  }
+  void text(const std::string& s) {  // length first, so "ab"+"c" differs from "a"+"bc"
+    value(static_cast<std::uint64_t>(s.size()));
+    bytes(s.data(), s.size());
+  }
+  std::uint64_t get() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 0xcbf29ce484222325ULL;
+};
+
+// The same function runs on what is about to be written and on what was read back.
+std::uint64_t digest(const Contents& c) {
+  Fnv1a h;
+  const Header& hd = c.header;
+  h.text(hd.kind);
+  h.text(hd.case_name);
+  h.text(hd.case_hash);
+  h.value(hd.count);
+  h.value(hd.frame_index);
+  h.value(hd.time);
+  h.value(hd.step);
+  h.value(hd.next_output_time);
+  h.value(hd.last_frame.index);
+  h.value(hd.last_frame.time);
+  h.value(hd.last_frame.step);
+  h.text(c.params_json);
+  h.value(static_cast<std::uint64_t>(c.solver_state.size()));
+  h.bytes(c.solver_state.data(), c.solver_state.size() * sizeof(double));
+  for (const FieldData& f : c.fields) {
+    h.text(f.spec.name);
+    h.value(static_cast<std::int32_t>(f.spec.type));
+    h.value(static_cast<std::int32_t>(f.spec.components));
+    h.text(f.spec.unit);
+    h.value(static_cast<std::int32_t>(f.spec.in_frames));
+    h.value(static_cast<std::int32_t>(f.spec.in_checkpoint));
+    h.bytes(f.f64.data(), f.f64.size() * sizeof(double));
+    h.bytes(f.i32.data(), f.i32.size() * sizeof(std::int32_t));
+  }
+  return h.get();
+}
+
+// --------------------------------------------------------------------- ParticleSet <-> file
+
+template <class T>
+std::vector<T> interleave(const ParticleSet& set, const FieldSpec& s) {
+  const std::size_t n = set.size(), nc = static_cast<std::size_t>(s.components);
+  std::vector<T> out(n * nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    std::span<const T> src;
+    if constexpr (std::is_same_v<T, double>)
+      src = set.f64(s.name, static_cast<int>(c));
+    else
+      src = set.i32(s.name, static_cast<int>(c));
+    for (std::size_t i = 0; i < n; ++i) out[i * nc + c] = src[i];
+  }
+  return out;
+}
+
+template <class Keep>
+std::vector<FieldData> selectFields(const ParticleSet& set, Keep keep) {
+  std::vector<FieldData> out;
+  for (const FieldSpec& s : set.fields()) {
+    if (!keep(s)) continue;
+    if (s.name.empty() || s.name.find_first_of("/\n") != std::string::npos || s.name == ".")
+      throw Error("particle field name '" + s.name + "' cannot be stored in a file");
+    FieldData f{s, {}, {}};
+    if (s.type == FieldType::Float64)
+      f.f64 = interleave<double>(set, s);
+    else
+      f.i32 = interleave<std::int32_t>(set, s);
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+ParticleSet buildParticles(const std::vector<FieldData>& fields, std::size_t n) {
+  ParticleSet set;
+  for (const FieldData& f : fields) set.addField(f.spec);
+  set.resize(n);
+  for (const FieldData& f : fields) {
+    const std::size_t nc = static_cast<std::size_t>(f.spec.components);
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (f.spec.type == FieldType::Float64) {
+        auto dst = set.f64(f.spec.name, static_cast<int>(c));
+        for (std::size_t i = 0; i < n; ++i) dst[i] = f.f64[i * nc + c];
+      } else {
+        auto dst = set.i32(f.spec.name, static_cast<int>(c));
+        for (std::size_t i = 0; i < n; ++i) dst[i] = f.i32[i * nc + c];
+      }
+    }
+  }
+  return set;
+}
+
+Contents baseContents(const char* kind, const RunParameters& params, const ParticleSet& set) {
+  Contents c;
+  c.header.kind = kind;
+  c.header.case_name = params.case_name;
+  c.header.case_hash = params.case_hash;
+  c.header.count = set.size();
+  c.params_json = toJson(params);
+  return c;
+}
+
+// ------------------------------------------------------------------------------------ write
+
+void writeBody(hid_t file, const Contents& c) {
+  const Header& h = c.header;
+  h5::writeAttr(file, "scree_format_version", static_cast<std::int32_t>(kFormatVersion));
+  h5::writeAttr(file, "file_kind", h.kind);
+  h5::writeAttr(file, "case_name", h.case_name);
+  h5::writeAttr(file, "case_hash", h.case_hash);
+  h5::writeAttr(file, "particle_count", h.count);
+  h5::writeAttr(file, "checksum", digest(c));
+  if (h.kind == kFrame) {
+    h5::writeAttr(file, "frame_index", h.frame_index);
+    h5::writeAttr(file, "time", h.time);
+    h5::writeAttr(file, "step", h.step);
+  } else if (h.kind == kCheckpoint) {
+    h5::writeAttr(file, "time", h.time);
+    h5::writeAttr(file, "step", h.step);
+    h5::writeAttr(file, "next_output_time", h.next_output_time);
+    h5::writeAttr(file, "last_frame_index", static_cast<std::int32_t>(h.last_frame.index));
+    h5::writeAttr(file, "last_frame_time", h.last_frame.time);
+    h5::writeAttr(file, "last_frame_step", static_cast<std::int64_t>(h.last_frame.step));
+    h5::writeDataset(file, "solver_state", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                     {static_cast<hsize_t>(c.solver_state.size())}, c.solver_state.data());
+  }
+  h5::writeStringDataset(file, "run_parameters", c.params_json);
+
+  Handle group = h5::createGroup(file, "particles");
+  std::string names;
+  for (const FieldData& f : c.fields) names += (names.empty() ? "" : "\n") + f.spec.name;
+  h5::writeAttr(group.get(), "field_names", names);
+  for (const FieldData& f : c.fields) {
+    const bool real = f.spec.type == FieldType::Float64;
+    const std::vector<hsize_t> dims{h.count, static_cast<hsize_t>(f.spec.components)};
+    Handle d = real ? h5::writeDataset(group.get(), f.spec.name, H5T_IEEE_F64LE,
+                                       H5T_NATIVE_DOUBLE, dims, f.f64.data())
+                    : h5::writeDataset(group.get(), f.spec.name, H5T_STD_I32LE,
+                                       H5T_NATIVE_INT32, dims, f.i32.data());
+    h5::writeAttr(d.get(), "unit", f.spec.unit);
+    h5::writeAttr(d.get(), "type", std::string(real ? "float64" : "int32"));
+    h5::writeAttr(d.get(), "components", static_cast<std::int32_t>(f.spec.components));
+    h5::writeAttr(d.get(), "in_frames", static_cast<std::int32_t>(f.spec.in_frames));
+    h5::writeAttr(d.get(), "in_checkpoint", static_cast<std::int32_t>(f.spec.in_checkpoint));
+  }
+}
+
+void writeFile(const std::string& target, const Contents& c) {
+  h5::silenceErrors();
+  const std::string tmp = temporaryPathFor(target);
+  try {
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    if (!fapl.valid() || !fcpl.valid() ||
+        H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST) < 0 ||
+        H5Pset_obj_track_times(fcpl.get(), false) < 0)  // the root group's timestamps
+      throw h5::WriteError("cannot make file properties");
+    Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
+    if (!file.valid()) throw h5::WriteError("cannot create the file (HDF5: " + h5::lastError() + ")");
+    writeBody(file.get(), c);
+    if (!file.close())
+      throw h5::WriteError("cannot flush and close the file (HDF5: " + h5::lastError() + ")");
+  } catch (const h5::WriteError& e) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw IoError(target, std::string(e.what()) + " while writing the temporary " + tmp +
+                              "; the previous file, if any, is unchanged; check the folder "
+                              "exists, is writable and the disk has space");
+  }
+  commitTemporary(tmp, target);
+}
+
+// ------------------------------------------------------------------------------------- read
+
+const char* kindHint(const std::string& kind) {
+  if (kind == kScene) return "scenes are written by sphprep";
+  if (kind == kFrame) return "frames are written by sphrun into the frames folder";
+  return "checkpoints are written by sphrun";
+}
+
+void readFields(const h5::Reader& r, hid_t file, std::uint64_t file_size, Contents& c) {
+  Handle group = r.openGroup(file, "particles");
+  const std::string names = r.stringAttr(group.get(), "field_names");
+  std::vector<std::string> list;
+  for (std::size_t at = 0; !names.empty() && at <= names.size();) {
+    const std::size_t end = std::min(names.find('\n', at), names.size());
+    list.push_back(names.substr(at, end - at));
+    at = end + 1;
+  }
+  if (r.linkCount(group.get()) != list.size())
+    r.fail("/particles holds " + std::to_string(r.linkCount(group.get())) +
+           " datasets but field_names lists " + std::to_string(list.size()));
+  const std::uint64_t n = c.header.count;
+  for (const std::string& name : list) {
+    Handle d = r.openDataset(group.get(), name);
+    FieldData f;
+    f.spec.name = name;
+    f.spec.unit = r.stringAttr(d.get(), "unit");
+    const std::string type = r.stringAttr(d.get(), "type");
+    const std::int64_t nc = r.intAttr(d.get(), "components");
+    const std::int64_t in_frames = r.intAttr(d.get(), "in_frames");
+    const std::int64_t in_checkpoint = r.intAttr(d.get(), "in_checkpoint");
+    if (type != "float64" && type != "int32")
+      r.fail("field '" + name + "' has unknown type '" + type + "'");
+    if (nc < 1 || nc > kMaxComponents || (in_frames != 0 && in_frames != 1) ||
+        (in_checkpoint != 0 && in_checkpoint != 1))
+      r.fail("field '" + name + "' has invalid attributes");
+    f.spec.type = type == "float64" ? FieldType::Float64 : FieldType::Int32;
+    f.spec.components = static_cast<int>(nc);
+    f.spec.in_frames = in_frames == 1;
+    f.spec.in_checkpoint = in_checkpoint == 1;
+
+    const std::vector<hsize_t> dims = r.dims(d.get(), name);
+    if (dims.size() != 2 || dims[0] != n || dims[1] != static_cast<hsize_t>(nc))
+      r.fail("dataset '" + name + "' does not have shape [particle_count=" + std::to_string(n) +
+             ", components=" + std::to_string(nc) + "]");
+    const auto [cls, size] = r.storedType(d.get(), name);
+    const bool real = f.spec.type == FieldType::Float64;
+    if (cls != (real ? H5T_FLOAT : H5T_INTEGER) || size != (real ? 8u : 4u))
+      r.fail("dataset '" + name + "' is not stored as " + type);
+    // A damaged count must not make us allocate more than the file could hold.
+    if (n * static_cast<std::uint64_t>(nc) * size > file_size)
+      r.fail("dataset '" + name + "' claims more data than the file holds");
+    if (real) {
+      f.f64.resize(n * static_cast<std::size_t>(nc));
+      if (!f.f64.empty()) r.read(d.get(), name, H5T_NATIVE_DOUBLE, f.f64.data());
+    } else {
+      f.i32.resize(n * static_cast<std::size_t>(nc));
+      if (!f.i32.empty()) r.read(d.get(), name, H5T_NATIVE_INT32, f.i32.data());
+    }
+    c.fields.push_back(std::move(f));
+  }
+}
+
+Contents readContents(const h5::Reader& r, hid_t file, std::uint64_t file_size,
+                      const std::string& expected_kind) {
+  const std::string& path = r.path();
+  if (!r.hasAttr(file, "scree_format_version"))
+    throw FormatError(path, "not a Scree file (no scree_format_version attribute); pass a " +
+                                expected_kind + " file (" + kindHint(expected_kind) + ")");
+  const std::int64_t version = r.intAttr(file, "scree_format_version");
+  if (version != kFormatVersion)
+    throw FormatError(path, "file format version " + std::to_string(version) +
+                                ", but this Scree reads version " +
+                                std::to_string(kFormatVersion) +
+                                "; re-run sphprep/sphrun with this version to re-create it");
+  Contents c;
+  Header& h = c.header;
+  h.kind = r.stringAttr(file, "file_kind");
+  if (h.kind != expected_kind)
+    throw FormatError(path, "this is a " + h.kind + " file, not a " + expected_kind +
+                                " file; pass a " + expected_kind + " file (" +
+                                kindHint(expected_kind) + ")");
+  h.case_name = r.stringAttr(file, "case_name");
+  h.case_hash = r.stringAttr(file, "case_hash");
+  h.count = r.u64Attr(file, "particle_count");
+  const std::uint64_t stored_checksum = r.u64Attr(file, "checksum");
+  if (h.kind == kFrame) {
+    h.frame_index = static_cast<std::int32_t>(r.intAttr(file, "frame_index"));
+    h.time = r.doubleAttr(file, "time");
+    h.step = r.intAttr(file, "step");
+  } else if (h.kind == kCheckpoint) {
+    h.time = r.doubleAttr(file, "time");
+    h.step = r.intAttr(file, "step");
+    h.next_output_time = r.doubleAttr(file, "next_output_time");
+    h.last_frame.index = static_cast<int>(r.intAttr(file, "last_frame_index"));
+    h.last_frame.time = r.doubleAttr(file, "last_frame_time");
+    h.last_frame.step = static_cast<long>(r.intAttr(file, "last_frame_step"));
+    Handle d = r.openDataset(file, "solver_state");
+    const std::vector<hsize_t> dims = r.dims(d.get(), "solver_state");
+    const auto [cls, size] = r.storedType(d.get(), "solver_state");
+    if (dims.size() != 1 || cls != H5T_FLOAT || size != 8 || dims[0] * 8 > file_size)
+      r.fail("dataset 'solver_state' is not a 1-D float64 array");
+    c.solver_state.resize(dims[0]);
+    if (dims[0] > 0) r.read(d.get(), "solver_state", H5T_NATIVE_DOUBLE, c.solver_state.data());
+  }
+  c.params_json = r.stringDataset(file, "run_parameters");
+  readFields(r, file, file_size, c);
+
+  const std::uint64_t computed = digest(c);
+  if (computed != stored_checksum)
+    throw FormatError(path, "checksum mismatch (stored " + std::to_string(stored_checksum) +
+                                ", computed " + std::to_string(computed) +
+                                "): the file was damaged after it was written; re-create it "
+                                "with sphprep/sphrun");
+  return c;
+}
+
+// Opens and reads a file of the expected kind; every failure is a FormatError or IoError.
+template <class Build>
+auto readFile(const std::string& path, const std::string& expected_kind, Build build) {
+  h5::silenceErrors();
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw IoError(path, "no such file; check the path (" + std::string(kindHint(expected_kind)) +
+                            ")");
+  const std::uint64_t file_size = fs::file_size(path, ec);
+  try {
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+    // STRONG: closing the file closes every object still open in it, even after an error.
+    H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG);
+    Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
+    if (!file.valid())
+      throw FormatError(path, "not an HDF5 file or truncated: " + h5::lastError() +
+                                  "; re-create it with sphprep/sphrun");
+    const h5::Reader r(path);
+    Contents c = readContents(r, file.get(), file_size, expected_kind);
+    file.close();
+    RunParameters params = runParametersFromJson(c.params_json, path);
+    ParticleSet particles = buildParticles(c.fields, c.header.count);
+    return build(c, std::move(params), std::move(particles));
+  } catch (const FormatError&) {
+    throw;
+  } catch (const IoError&) {
+    throw;
+  } catch (const Error& e) {  // the parameters text or the field list did not rebuild
+    throw FormatError(path, std::string("cannot rebuild the contents: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    throw FormatError(path, "the file claims more data than fits in memory; it is damaged");
+  } catch (const std::length_error&) {
+    throw FormatError(path, "the file claims more data than fits in memory; it is damaged");
+  }
+}
+
+}  // namespace
+
+void writeScene(const std::string& path, const Scene& scene) {
+  Contents c = baseContents(kScene, scene.params, scene.particles);
+  c.fields = selectFields(scene.particles, [](const FieldSpec&) { return true; });
+  writeFile(path, c);
+}
+
+Scene readScene(const std::string& path) {
+  return readFile(path, kScene, [](const Contents&, RunParameters p, ParticleSet s) {
+    return Scene{std::move(p), std::move(s)};
+  });
+}
+
+void writeFrame(const std::string& path, const FrameInfo& info, const RunParameters& params,
+                const ParticleSet& particles) {
+  Contents c = baseContents(kFrame, params, particles);
+  c.header.frame_index = info.index;
+  c.header.time = info.time;
+  c.header.step = info.step;
+  c.fields = selectFields(particles, [](const FieldSpec& s) { return s.in_frames; });
+  writeFile(path, c);
+}
+
+Frame readFrame(const std::string& path) {
+  return readFile(path, kFrame, [](const Contents& c, RunParameters p, ParticleSet s) {
+    Frame f;
+    f.info = FrameInfo{c.header.frame_index, c.header.time, static_cast<long>(c.header.step)};
+    f.params = std::move(p);
+    f.particles = std::move(s);
+    return f;
+  });
+}
+
+void writeCheckpoint(const std::string& path, const Checkpoint& cp) {
+  Contents c = baseContents(kCheckpoint, cp.params, cp.particles);
+  c.header.time = cp.time;
+  c.header.step = cp.step;
+  c.header.next_output_time = cp.next_output_time;
+  c.header.last_frame = cp.last_frame;
+  c.solver_state = cp.solver_state;
+  c.fields = selectFields(cp.particles, [](const FieldSpec& s) { return s.in_checkpoint; });
+  writeFile(path, c);
+}
+
+Checkpoint readCheckpoint(const std::string& path) {
+  return readFile(path, kCheckpoint, [](const Contents& c, RunParameters p, ParticleSet s) {
+    Checkpoint cp;
+    cp.last_frame = c.header.last_frame;
+    cp.time = c.header.time;
+    cp.step = static_cast<long>(c.header.step);
+    cp.next_output_time = c.header.next_output_time;
+    cp.solver_state = c.solver_state;
+    cp.params = std::move(p);
+    cp.particles = std::move(s);
+    return cp;
+  });
+}
+
+}  // namespace scree::io
