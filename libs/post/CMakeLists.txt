@@ -1,1 +1,19 @@
-
+# SPDX-License-Identifier: Apache-2.0
+# Metrics computed from the solver's frames (runout, front, profiles, the reference laws) and
+# the report that holds them. Reads only what the solver wrote: depends on core and io.
+add_library(scree_post
+  src/charts.cpp
+  src/column.cpp
+  src/column_collapse.cpp
+  src/frames.cpp
+  src/front.cpp
+  src/lube2004.cpp
+  src/profile.cpp
+  src/report.cpp
+  src/sand.cpp
+)
+add_library(scree::post ALIAS scree_post)
+target_include_directories(scree_post PUBLIC include)
+target_link_libraries(scree_post
+  PUBLIC scree::core scree::io
+  PRIVATE scree_warnings nlohmann_json::nlohmann_json)

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// Charts are drawn by a small matplotlib script shipped beside sphpost (ARCHITECTURE: do not
+// write a plotting library); this runs it and turns every way it can fail into a warning, so
+// the CSV and JSON are written whether or not Python is there.
+#include <string>
+#include <vector>
+
+#include "scree/post/column_collapse.h"
+
+namespace scree::post {
+
+// Debian's interpreter, which has Debian's matplotlib (a python3 on PATH may not).
+inline constexpr const char* kSystemPython = "/usr/bin/python3";
+// The script's exit status when it cannot import matplotlib.
+inline constexpr int kPlotScriptNoMatplotlib = 3;
+
+struct ChartOutcome {
+  std::vector<std::string> files;  // names of the images written, relative to the folder
+  std::string warning;             // empty when every chart was drawn
+};
+
+// Runs `python script outdir --initial-radius ... ` (plot_column_collapse.py), which reads
+// front.csv and profile.csv from outdir and writes front.png and profile.png there.
+ChartOutcome drawColumnCollapseCharts(const ColumnCollapseResult& result, const std::string& outdir,
+                                      const std::string& script,
+                                      const std::string& python = kSystemPython);
+
+}  // namespace scree::post

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// The metrics of the axisymmetric column collapse (SPEC section 4; Lube et al. 2004), built
+// frame by frame so a long run is read once and only the last frame is kept in memory.
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scree/core/run_parameters.h"
+#include "scree/post/column.h"
+#include "scree/post/front.h"
+#include "scree/post/profile.h"
+
+namespace scree::post {
+
+inline constexpr std::string_view kColumnCollapseScene = "column_collapse";
+
+// The definitions, as they go into the report and --help.
+inline constexpr std::string_view kFrontDefinition =
+    "radius about the initial column axis (vertical line through the first frame's sand "
+    "centre of mass) that holds 99.5 % of the sand mass, each particle counted out to its "
+    "outer face r + dp/2";
+inline constexpr std::string_view kInitialColumnDefinition =
+    "from the first frame: R_i = max radial sand distance + dp/2; H_i = max z + dp/2 - floor, "
+    "floor = min sand z - dp/2; a = H_i / R_i";
+inline constexpr std::string_view kDepositHeightDefinition =
+    "last frame: max z + dp/2 - floor over sand within R_i/4 of the axis";
+inline constexpr std::string_view kStopTimeDefinition =
+    "the earliest frame time (counted from the first frame) after which the front radius stays "
+    "within 0.5 dp of the final runout";
+inline constexpr std::string_view kProfileDefinition =
+    "last frame: annuli of width dp about the axis; height = max z + dp/2 - floor of the sand "
+    "in the annulus, 0 where empty";
+
+struct ColumnCollapseResult {
+  std::string case_name;
+  std::string case_hash;
+  std::string first_frame, last_frame;  // file paths
+  std::size_t frames = 0;
+  std::size_t particles_sand = 0;  // in the first frame
+  double particle_spacing = 0;     // dp, m
+  double gravity = 0;              // |g|, m/s^2
+  double rest_speed = 0;           // m/s, from the run parameters
+
+  InitialColumn initial;
+  std::vector<FrontSample> front;   // one per frame
+  std::vector<ProfileBin> profile;  // last frame
+
+  double runout = 0;           // front radius at the last frame, m
+  double deposit_height = 0;   // m
+  double stop_time = 0;        // s since the first frame
+  bool front_settled = false;  // the stop time is confirmed by at least one later frame
+  double final_max_speed = 0;  // max sand speed in the last frame, m/s
+
+  double runout_reference = 0;  // Lube et al. 2004, m
+  double deposit_height_reference = 0;
+  bool deposit_height_reference_secondary = false;
+  double stop_time_reference = 0;  // s
+
+  double scaledRunout(double radius) const { return (radius - initial.radius) / initial.radius; }
+};
+
+// Relative error (measured - reference) / reference.
+double relativeError(double measured, double reference);
+
+class ColumnCollapseAnalysis {
+ public:
+  // Frames must arrive in time order. The first one fixes the initial column and the axis.
+  // `where` names the frame in errors.
+  void addFrame(double time, const RunParameters& params, const ParticleSet& particles,
+                const std::string& where);
+  std::size_t frames() const { return front_.size(); }
+  // Throws Error if no frame was added.
+  ColumnCollapseResult finish() const;
+
+ private:
+  RunParameters params_;
+  InitialColumn initial_;
+  double first_time_ = 0;
+  std::size_t particles_sand_ = 0;
+  std::vector<FrontSample> front_;
+  SandPoints last_;
+  std::string first_frame_, last_frame_;
+};
+
+}  // namespace scree::post

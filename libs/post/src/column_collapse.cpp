@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "scree/post/column_collapse.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scree/core/error.h"
+#include "scree/post/lube2004.h"
+
+namespace scree::post {
+
+double relativeError(double measured, double reference) {
+  if (!(std::abs(reference) > 0)) return std::nan("");
+  return (measured - reference) / reference;
+}
+
+void ColumnCollapseAnalysis::addFrame(double time, const RunParameters& params,
+                                      const ParticleSet& particles, const std::string& where) {
+  SandPoints sand = sandPoints(particles, where);
+  if (sand.size() == 0) throw Error(where + ": the frame holds no sand (kind 0) particles");
+  if (front_.empty()) {
+    params_ = params;
+    first_time_ = time;
+    first_frame_ = where;
+    particles_sand_ = sand.size();
+    try {
+      initial_ = measureInitialColumn(sand, params.particle_spacing);
+    } catch (const Error& e) {
+      throw Error(where + ": " + e.what());
+    }
+  }
+  front_.push_back({time, frontRadius(sand, initial_.axis, params_.particle_spacing)});
+  last_ = std::move(sand);
+  last_frame_ = where;
+}
+
+ColumnCollapseResult ColumnCollapseAnalysis::finish() const {
+  if (front_.empty()) throw Error("no frames: nothing to measure");
+  const double dp = params_.particle_spacing;
+  ColumnCollapseResult r;
+  r.case_name = params_.case_name;
+  r.case_hash = params_.case_hash;
+  r.first_frame = first_frame_;
+  r.last_frame = last_frame_;
+  r.frames = front_.size();
+  r.particles_sand = particles_sand_;
+  r.particle_spacing = dp;
+  const auto& g = params_.gravity;
+  r.gravity = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  r.rest_speed = params_.rest_speed;
+  r.initial = initial_;
+  r.front = front_;
+  r.profile = radialProfile(last_, initial_.axis, initial_.floor_z, dp, dp);
+
+  r.runout = front_.back().radius;
+  // R_i / 4: the summit region of the deposit (see profile.h).
+  r.deposit_height =
+      depositHeight(last_, initial_.axis, initial_.floor_z, dp, 0.25 * initial_.radius);
+  // Half a particle: below that the front has not moved by a resolvable amount.
+  const std::size_t k = stopIndex(front_, 0.5 * dp);
+  r.stop_time = front_[k].time - first_time_;
+  r.front_settled = k + 1 < front_.size();
+  r.final_max_speed =
+      last_.speed.empty() ? 0.0 : *std::max_element(last_.speed.begin(), last_.speed.end());
+
+  r.runout_reference = lube2004::runout(initial_.radius, initial_.aspect_ratio);
+  const lube2004::HeightReference h = lube2004::depositHeight(initial_.radius, initial_.height);
+  r.deposit_height_reference = h.height;
+  r.deposit_height_reference_secondary = h.secondary_source;
+  r.stop_time_reference = lube2004::stopTime(initial_.height, r.gravity);
+  return r;
+}
+
+}  // namespace scree::post

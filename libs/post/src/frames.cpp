@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "scree/post/frames.h"
+
+#include <vector>
+
+#include "scree/core/error.h"
+
+namespace scree::post {
+
+void forEachFrame(const std::string& folder,
+                  const std::function<void(const std::string&, const io::Frame&)>& visit,
+                  const Progress& progress) {
+  const std::vector<std::string> files = io::listFrames(folder);
+  if (files.empty()) throw IoError(folder, "the folder holds no frame files (frame_NNNNN.h5)");
+  std::string first_hash, first_name, first_file;
+  double last_time = 0;
+  std::string last_file;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const io::Frame frame = io::readFrame(files[k]);
+    if (k == 0) {
+      first_hash = frame.params.case_hash;
+      first_name = frame.params.case_name;
+      first_file = files[k];
+    } else {
+      // Metrics over frames of two runs would be meaningless; a stale frame left in the
+      // folder by an earlier run is the usual cause.
+      if (frame.params.case_hash != first_hash)
+        throw Error("frames from different cases: " + first_file + " (case '" + first_name +
+                    "', hash " + first_hash + ") and " + files[k] + " (case '" +
+                    frame.params.case_name + "', hash " + frame.params.case_hash +
+                    "); remove the stale frames or point at the folder of one run");
+      if (frame.info.time < last_time)
+        throw Error("frame times run backwards: " + last_file +
+                    " (t = " + std::to_string(last_time) + " s) then " + files[k] +
+                    " (t = " + std::to_string(frame.info.time) + " s)");
+    }
+    last_time = frame.info.time;
+    last_file = files[k];
+    visit(files[k], frame);
+    if (progress) progress(k + 1, files.size());
+  }
+}
+
+ColumnCollapseResult analyseColumnCollapse(const std::string& folder, const Progress& progress) {
+  ColumnCollapseAnalysis analysis;
+  forEachFrame(
+      folder,
+      [&](const std::string& path, const io::Frame& frame) {
+        analysis.addFrame(frame.info.time, frame.params, frame.particles, path);
+      },
+      progress);
+  return analysis.finish();
+}
+
+}  // namespace scree::post

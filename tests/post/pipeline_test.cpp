@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: Apache-2.0
+// The whole post on frame files written with io::writeFrame: reading, case checks, report.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+
+#include "scree/core/error.h"
+#include "scree/io/files.h"
+#include "scree/post/charts.h"
+#include "scree/post/frames.h"
+#include "scree/post/report.h"
+#include "synthetic.h"
+
+namespace scree::post::test {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDp = 0.005;
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+class Pipeline : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("scree_post_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(frames());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path frames() const { return dir_ / "frames"; }
+  fs::path out() const { return dir_ / "post"; }
+
+  // Frame 0: the column (R 0.1 m, H 0.09 m); frame 1: a cone deposit at t = 0.5 s.
+  void writeTwoFrames(const std::string& second_hash = "hash-a") {
+    const std::vector<Point> floor = floorLayer(0.3, kDp);
+    io::writeFrame((frames() / io::frameFileName(0)).string(), {0, 0.0, 0}, columnParams(kDp),
+                   makeSet(cylinder(0.1, 0.09, kDp), 1e-3, floor));
+    io::writeFrame((frames() / io::frameFileName(1)).string(), {1, 0.5, 5000},
+                   columnParams(kDp, second_hash), makeSet(cone(0.22, 0.06, kDp), 1e-3, floor));
+  }
+  fs::path dir_;
+};
+
+TEST_F(Pipeline, TwoFramesGiveTheReportCsvAndJson) {
+  writeTwoFrames();
+  const ColumnCollapseResult r = analyseColumnCollapse(frames().string());
+  EXPECT_EQ(r.frames, 2u);
+  EXPECT_EQ(r.case_name, "column_collapse_a09");
+  const WrittenReport w = writeColumnCollapseReport(r, out().string(), "");
+  EXPECT_EQ(w.files, (std::vector<std::string>{"front.csv", "profile.csv", "report.json"}));
+  // Two frames cannot confirm a stop: the report says the front may still be moving.
+  ASSERT_EQ(w.warnings.size(), 1u);
+  EXPECT_NE(w.warnings[0].find("still moving"), std::string::npos);
+
+  const auto j = nlohmann::json::parse(readText(out() / "report.json"));
+  for (const char* key : {"schema_version", "case_name", "scene", "particles_sand", "frames",
+                          "initial_radius_m", "initial_height_m", "aspect_ratio", "runout_m",
+                          "runout_reference_m", "runout_relative_error", "deposit_height_m",
+                          "deposit_height_reference_m", "deposit_height_relative_error",
+                          "stop_time_s", "stop_time_reference_s", "front_definition", "files"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["schema_version"], kReportSchemaVersion);
+  EXPECT_EQ(j["scene"], "column_collapse");
+  EXPECT_EQ(j["frames"], 2);
+  EXPECT_EQ(j["particles_sand"], r.particles_sand);
+  EXPECT_NEAR(j["initial_height_m"].get<double>(), 0.09, 1e-12);
+  EXPECT_NEAR(j["runout_m"].get<double>(), r.runout, 1e-15);
+  EXPECT_NEAR(j["runout_relative_error"].get<double>(),
+              (r.runout - r.runout_reference) / r.runout_reference, 1e-12);
+  EXPECT_EQ(j["files"], nlohmann::json(w.files));
+  EXPECT_NE(j["front_definition"].get<std::string>().find("99.5 %"), std::string::npos);
+
+  const std::string front = readText(out() / "front.csv");
+  EXPECT_EQ(front.substr(0, front.find('\n')), "time_s,front_radius_m,scaled_runout");
+  EXPECT_EQ(std::count(front.begin(), front.end(), '\n'), 3);
+  const std::string profile = readText(out() / "profile.csv");
+  EXPECT_EQ(profile.substr(0, profile.find('\n')), "radius_m,height_m");
+
+  const std::string summary = summaryText(r);
+  EXPECT_NE(summary.find("runout_m"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("Lube et al. 2004"), std::string::npos) << summary;
+}
+
+TEST_F(Pipeline, MissingPythonOrScriptIsAWarningAndTheDataIsStillWritten) {
+  writeTwoFrames();
+  const ColumnCollapseResult r = analyseColumnCollapse(frames().string());
+  WrittenReport w =
+      writeColumnCollapseReport(r, out().string(), "/no/such/plot.py", "/no/such/python3");
+  EXPECT_NE(w.warnings[0].find("/no/such/python3 is not installed"), std::string::npos)
+      << w.warnings[0];
+  EXPECT_TRUE(fs::exists(out() / "front.csv"));
+  EXPECT_TRUE(fs::exists(out() / "report.json"));
+  w = writeColumnCollapseReport(r, out().string(), "/no/such/plot.py");
+  EXPECT_NE(w.warnings[0].find("plot script /no/such/plot.py is missing"), std::string::npos)
+      << w.warnings[0];
+  // An interpreter without matplotlib: the script exits with kPlotScriptNoMatplotlib.
+  const fs::path fake = dir_ / "python3";
+  std::ofstream(fake) << "#!/bin/sh\nexit " << kPlotScriptNoMatplotlib << "\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  const fs::path script = dir_ / "plot.py";
+  std::ofstream(script) << "# stands in for the plot script\n";
+  w = writeColumnCollapseReport(r, out().string(), script.string(), fake.string());
+  EXPECT_NE(w.warnings[0].find("matplotlib is not installed"), std::string::npos) << w.warnings[0];
+  EXPECT_EQ(w.files, (std::vector<std::string>{"front.csv", "profile.csv", "report.json"}));
+}
+
+TEST_F(Pipeline, ThePlotScriptDrawsBothCharts) {
+  if (::access("/usr/bin/python3", X_OK) != 0 ||
+      std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") != 0)
+    GTEST_SKIP() << "no /usr/bin/python3 with matplotlib";
+  writeTwoFrames();
+  const ColumnCollapseResult r = analyseColumnCollapse(frames().string());
+  const WrittenReport w = writeColumnCollapseReport(r, out().string(), SCREE_PLOT_SCRIPT);
+  EXPECT_EQ(w.files, (std::vector<std::string>{"front.csv", "profile.csv", "front.png",
+                                               "profile.png", "report.json"}));
+  EXPECT_GT(fs::file_size(out() / "front.png"), 1000u);
+  EXPECT_GT(fs::file_size(out() / "profile.png"), 1000u);
+}
+
+TEST_F(Pipeline, FramesOfDifferentCasesAreAnErrorNamingBothFiles) {
+  writeTwoFrames("hash-b");
+  try {
+    analyseColumnCollapse(frames().string());
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("different cases"), std::string::npos) << m;
+    EXPECT_NE(m.find("frame_00000.h5"), std::string::npos) << m;
+    EXPECT_NE(m.find("frame_00001.h5"), std::string::npos) << m;
+  }
+}
+
+TEST_F(Pipeline, TruncatedFrameIsAFormatError) {
+  writeTwoFrames();
+  const fs::path last = frames() / io::frameFileName(1);
+  fs::resize_file(last, fs::file_size(last) / 2);
+  EXPECT_THROW(analyseColumnCollapse(frames().string()), FormatError);
+}
+
+TEST_F(Pipeline, EmptyFolderIsAnIoError) {
+  EXPECT_THROW(analyseColumnCollapse(frames().string()), IoError);
+}
+
+}  // namespace
+}  // namespace scree::post::test
