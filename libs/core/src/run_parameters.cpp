@@ -49,6 +49,8 @@ RunParameters parseRunParameters(const ConfigNode& root) {
     p.viscosity_beta = v->number("beta", p.viscosity_beta, Bounds::closed(0, 10));
     p.artificial_stress = v->number("artificial_stress", p.artificial_stress, Bounds::closed(0, 1));
   }
+  if (auto b = root.optionalChild("boundary"))
+    p.boundary_model = b->choice("model", {"pressure_only", "no_slip"}, p.boundary_model);
   const ConfigNode t = root.child("time");
   p.integrator = t.choice("integrator", {"predictor_corrector"}, p.integrator);
   p.cfl = t.number("cfl", p.cfl, Bounds{0.0, 1.0, true});
@@ -111,6 +113,7 @@ std::string toJson(const RunParameters& p) {
       {"viscosity_beta", p.viscosity_beta},
       {"viscosity_epsilon", p.viscosity_epsilon},
       {"artificial_stress", p.artificial_stress},
+      {"boundary_model", p.boundary_model},
       {"integrator", p.integrator},
       {"cfl", p.cfl},
       {"force_cfl", p.force_cfl},
@@ -155,6 +158,7 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
     p.viscosity_beta = j.at("viscosity_beta");
     p.viscosity_epsilon = j.at("viscosity_epsilon");
     p.artificial_stress = j.at("artificial_stress");
+    p.boundary_model = j.at("boundary_model");
     p.integrator = j.at("integrator");
     p.cfl = j.at("cfl");
     p.force_cfl = j.at("force_cfl");

@@ -49,6 +49,15 @@ struct RunParameters {
   // Artificial stress (Gray, Monaghan & Swift 2001) on tensile principal stresses; 0 is off.
   double artificial_stress = 0.0;
 
+  // Wall treatment for sand next to boundary particles (SPEC section 6):
+  //   pressure_only  the seed's dynamic boundary: walls carry pressure, no shear stress, so
+  //                  the only wall friction is the artificial viscosity;
+  //   no_slip        the wall also carries the adjacent sand particle's deviatoric stress
+  //                  (stress mirror) and the velocity gradient sees v_wall = -v_i (no slip):
+  //                  a rough wall whose friction is capped by the sand's own yield surface
+  //                  (after SPHinXsys and Chrono CRM).
+  std::string boundary_model = "no_slip";
+
   std::string integrator = "predictor_corrector";
   double cfl = 0.2;           // C in dt = C h / (c + |v|max)
   double force_cfl = 0.25;    // C in dt = C sqrt(h / |a|max)

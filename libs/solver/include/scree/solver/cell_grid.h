@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// Cell-linked list with particles sorted by cell. Cells have the side of the kernel support
+// and are numbered with x fastest, so the three cells (ix-1..ix+1, iy, iz) hold one
+// contiguous range of sorted particles: a neighbour query scans 9 contiguous ranges.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace scree::solver {
+
+class CellGrid {
+ public:
+  // Bins the points (already in any order) and computes the sorting permutation:
+  // sortedOrder()[k] is the index of the k-th particle in cell order. Stable: particles of one
+  // cell keep their relative order, so the result depends only on the input.
+  void build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
+             double cell_size);
+
+  std::span<const std::uint32_t> sortedOrder() const { return order_; }
+
+  // After the particles are permuted by sortedOrder(), the particles of the cell row
+  // (ix-1..ix+1, iy+dy, iz+dz) around particle k are rowBegin..rowEnd.
+  // Calls f(j) for every candidate j (within 27 cells) of sorted particle k.
+  template <class F>
+  void forEachCandidate(std::uint32_t k, F&& f) const {
+    const std::uint32_t c = sorted_cell_[k];
+    const int ix = static_cast<int>(c % nx_);
+    const int iy = static_cast<int>((c / nx_) % ny_);
+    const int iz = static_cast<int>(c / (nx_ * ny_));
+    const int x0 = ix > 0 ? ix - 1 : 0;
+    const int x1 = ix + 1 < static_cast<int>(nx_) ? ix + 1 : ix;
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int jz = iz + dz;
+      if (jz < 0 || jz >= static_cast<int>(nz_)) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int jy = iy + dy;
+        if (jy < 0 || jy >= static_cast<int>(ny_)) continue;
+        const std::uint32_t row = nx_ * (static_cast<std::uint32_t>(jy) +
+                                         ny_ * static_cast<std::uint32_t>(jz));
+        const std::uint32_t b = cell_start_[row + static_cast<std::uint32_t>(x0)];
+        const std::uint32_t e = cell_start_[row + static_cast<std::uint32_t>(x1) + 1];
+        for (std::uint32_t j = b; j < e; ++j) f(j);
+      }
+    }
+  }
+
+  std::size_t cellCount() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
+  std::size_t bytesPerParticle() const;
+
+ private:
+  double cell_size_ = 0;
+  double origin_[3] = {0, 0, 0};
+  std::uint32_t nx_ = 0, ny_ = 0, nz_ = 0;
+  std::vector<std::uint32_t> cell_of_;      // cell of each input particle
+  std::vector<std::uint32_t> order_;        // permutation to cell order
+  std::vector<std::uint32_t> sorted_cell_;  // cell of each sorted particle
+  std::vector<std::uint32_t> cell_start_;   // first sorted particle of each cell, plus end
+  std::vector<std::uint32_t> scratch_;      // insertion cursors, kept to avoid reallocation
+};
+
+}  // namespace scree::solver

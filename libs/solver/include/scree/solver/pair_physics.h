@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// The SPH equations for one pair (SPEC section 3), written once and called by the driver.
+// Notation: x_ij = x_i - x_j, v_ij = v_i - v_j, g = grad_i W_ij = F(r) x_ij.
+
+namespace scree::solver {
+
+// Monaghan (1992) artificial viscosity Pi_ij: non-zero only for approaching pairs
+// (v_ij . x_ij < 0), where it is positive, so the pair force it adds always opposes the
+// approach and removes kinetic energy (tests/solver/viscosity_test.cpp).
+struct ArtificialViscosity {
+  double alpha, beta, epsilon, h, sound_speed;
+  double operator()(double vdotx, double r2, double rho_i, double rho_j) const {
+    if (vdotx >= 0.0) return 0.0;
+    const double phi = h * vdotx / (r2 + epsilon * h * h);
+    return (-alpha * sound_speed * phi + beta * phi * phi) / (0.5 * (rho_i + rho_j));
+  }
+};
+
+// Accumulators of one particle i over its neighbours j.
+struct PairSums {
+  double drho = 0;               // continuity: sum m_j v_ij . g
+  double ax = 0, ay = 0, az = 0;  // momentum: sum m_j (A_i + A_j - Pi I) . g, A = sigma/rho^2
+  double L[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // grad v: sum V_j (v_j - v_i) (x) g
+
+  void continuity(double m_j, double vx, double vy, double vz, double gx, double gy,
+                  double gz) {
+    drho += m_j * (vx * gx + vy * gy + vz * gz);
+  }
+  // A is sigma_i/rho_i^2 + sigma_j/rho_j^2 (xx yy zz xy yz zx), pi the viscosity term.
+  void momentum(double m_j, const double* A, double pi, double gx, double gy, double gz) {
+    ax += m_j * ((A[0] - pi) * gx + A[3] * gy + A[5] * gz);
+    ay += m_j * (A[3] * gx + (A[1] - pi) * gy + A[4] * gz);
+    az += m_j * (A[5] * gx + A[4] * gy + (A[2] - pi) * gz);
+  }
+  // (v_ij given; v_j - v_i = -v_ij.) Sign checked by the rigid-rotation test.
+  void velocityGradient(double volume_j, double vx, double vy, double vz, double gx, double gy,
+                        double gz) {
+    const double wx = -volume_j * vx, wy = -volume_j * vy, wz = -volume_j * vz;
+    L[0] += wx * gx;
+    L[1] += wx * gy;
+    L[2] += wx * gz;
+    L[3] += wy * gx;
+    L[4] += wy * gy;
+    L[5] += wy * gz;
+    L[6] += wz * gx;
+    L[7] += wz * gy;
+    L[8] += wz * gz;
+  }
+};
+
+}  // namespace scree::solver

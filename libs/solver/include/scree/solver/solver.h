@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// The driver: owns the neighbour loop, the threads and the time integration. Physics for one
+// pair and one particle lives in pair_physics.h and materials.h; this file only schedules it.
+//
+// Integrator: predictor-corrector (Monaghan 1989) as a midpoint rule: derivatives at t^n give
+// the step and a half-step state; derivatives there advance t^n -> t^n+1. Two force passes a
+// step. The state at the start of a step is all there is (no history), so a checkpoint of
+// the particle fields resumes bit-identically.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "scree/core/particle_set.h"
+#include "scree/core/run_parameters.h"
+#include "scree/solver/cell_grid.h"
+#include "scree/solver/materials.h"
+
+namespace scree::solver {
+
+struct PhaseSeconds {
+  double sort = 0, forces = 0, integrate = 0, guards = 0;
+  double total() const { return sort + forces + integrate + guards; }
+};
+
+struct StepStats {
+  double dt = 0;
+  double max_speed = 0;          // sand, m/s
+  double max_acceleration = 0;   // sand, m/s^2
+  double kinetic_energy = 0;     // sand, J
+  std::uint64_t pairs = 0;       // neighbour pairs inside the support, per force pass
+};
+
+class Solver {
+ public:
+  // The particle set must have the standard fields (addStandardFields); it is reordered in
+  // place (sorted by cell) as the run goes. Throws on parameters the solver cannot run.
+  Solver(const RunParameters& params, ParticleSet& particles);
+
+  void step();  // one full time step; throws GuardError when a guard trips
+  double time() const { return time_; }
+  long stepCount() const { return step_; }
+  void setClock(double time, long step) {
+    time_ = time;
+    step_ = step;
+  }
+  const StepStats& lastStats() const { return stats_; }
+  const PhaseSeconds& phaseSeconds() const { return phases_; }
+  // Writes the derived pressure field (for frames).
+  void updateDerivedFields();
+  // Checks the guards on the current state (also done after every step).
+  void checkGuards() const;
+  const RunParameters& params() const { return params_; }
+  std::size_t bytesPerParticle() const;
+
+ private:
+  struct State {  // pointers to one copy of the evolving fields
+    double *x, *y, *z, *vx, *vy, *vz, *rho;
+    double* s[6];
+  };
+  struct Derivatives {
+    std::vector<double> ax, ay, az, drho;
+    std::array<std::vector<double>, 6> ds;
+  };
+  void sortParticles();
+  State currentState();
+  State halfState();
+  template <class Kernel>
+  void evaluate(const Kernel& kernel, const State& s, Derivatives& d);
+  void evaluate(const State& s, Derivatives& d);  // dispatches on the kernel name
+  void prepareStress(const State& s);             // sigma/rho^2 per particle
+  double stableTimeStep(const State& s, const Derivatives& d);
+  double applyReturnMap(double rho, Sym6& dev) const;  // returns the density after it
+
+  RunParameters params_;
+  ParticleSet& particles_;
+  YieldSurface yield_;
+  double h_, support_, cell_size_, sound_speed_, shear_modulus_;
+  CellGrid grid_;
+  std::vector<std::uint32_t> order_;
+  std::vector<std::int32_t> kind_;  // cached after each sort
+  // Scratch, sized once: half-step state, two sets of derivatives, sigma/rho^2 per particle.
+  std::vector<double> hx_, hy_, hz_, hvx_, hvy_, hvz_, hrho_;
+  std::array<std::vector<double>, 6> hs_;
+  Derivatives d0_, d1_;
+  std::array<std::vector<double>, 6> stress_over_rho2_;
+  double time_ = 0;
+  long step_ = 0;
+  StepStats stats_;
+  PhaseSeconds phases_;
+};
+
+}  // namespace scree::solver

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "scree/solver/cell_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "scree/core/error.h"
+
+namespace scree::solver {
+
+void CellGrid::build(std::span<const double> x, std::span<const double> y,
+                     std::span<const double> z, double cell_size) {
+  const std::size_t n = x.size();
+  cell_size_ = cell_size;
+  double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+                  std::numeric_limits<double>::max()};
+  double hi[3] = {std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest(),
+                  std::numeric_limits<double>::lowest()};
+  for (std::size_t i = 0; i < n; ++i) {
+    lo[0] = std::min(lo[0], x[i]);
+    hi[0] = std::max(hi[0], x[i]);
+    lo[1] = std::min(lo[1], y[i]);
+    hi[1] = std::max(hi[1], y[i]);
+    lo[2] = std::min(lo[2], z[i]);
+    hi[2] = std::max(hi[2], z[i]);
+  }
+  if (n == 0) lo[0] = lo[1] = lo[2] = hi[0] = hi[1] = hi[2] = 0;
+  std::uint32_t dims[3];
+  for (int a = 0; a < 3; ++a) {
+    origin_[a] = lo[a];
+    const double cells = std::floor((hi[a] - lo[a]) / cell_size) + 1.0;
+    if (!std::isfinite(cells) || cells > 1e6)
+      throw Error("neighbour grid: particles spread over " + std::to_string(hi[a] - lo[a]) +
+                  " m, too many cells of " + std::to_string(cell_size) + " m");
+    dims[a] = static_cast<std::uint32_t>(cells);
+  }
+  nx_ = dims[0];
+  ny_ = dims[1];
+  nz_ = dims[2];
+  const double total = static_cast<double>(nx_) * ny_ * nz_;
+  if (total > 4e8)
+    throw Error("neighbour grid of " + std::to_string(total) +
+                " cells is too large: the particles are spread far apart");
+  const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_ * nz_;
+
+  cell_of_.resize(n);
+  const double inv = 1.0 / cell_size;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto idx = [&](double v, int a, std::uint32_t d) {
+      auto c = static_cast<std::uint32_t>((v - origin_[a]) * inv);
+      return c < d ? c : d - 1;
+    };
+    cell_of_[i] = idx(x[i], 0, nx_) + nx_ * (idx(y[i], 1, ny_) + ny_ * idx(z[i], 2, nz_));
+  }
+  // Counting sort: stable, O(N + cells).
+  cell_start_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  order_.resize(n);
+  sorted_cell_.resize(n);
+  std::vector<std::uint32_t>& cursor = scratch_;
+  cursor.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t k = cursor[cell_of_[i]]++;
+    order_[k] = static_cast<std::uint32_t>(i);
+    sorted_cell_[k] = cell_of_[i];
+  }
+}
+
+std::size_t CellGrid::bytesPerParticle() const {
+  return sizeof(std::uint32_t) * 3;  // cell_of_, order_, sorted_cell_
+}
+
+}  // namespace scree::solver

@@ -1,0 +1,367 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "scree/solver/solver.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "scree/core/error.h"
+#include "scree/solver/guards.h"
+#include "scree/solver/kernels.h"
+#include "scree/solver/pair_physics.h"
+
+namespace scree::solver {
+namespace {
+
+// The cells are this much larger than the kernel support so that the half-step positions of
+// a step can use the cell lists built at its start; the time step is bounded so that no pair
+// closes by more than the skin within a step.
+constexpr double kCellSkin = 0.025;
+
+double now() {
+  using C = std::chrono::steady_clock;
+  return std::chrono::duration<double>(C::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+Solver::Solver(const RunParameters& params, ParticleSet& particles)
+    : params_(params), particles_(particles), yield_(makeYieldSurface(params.material)) {
+  if (!(params_.bulk_modulus > 0)) throw Error("solver: bulk modulus not resolved (K = 0)");
+  if (params_.kernel != "cubic_spline" && params_.kernel != "wendland_c2")
+    throw Error("unknown kernel '" + params_.kernel + "'; valid names are: cubic_spline, wendland_c2");
+  h_ = params_.smoothingLength();
+  support_ = params_.kernelSupportRadius();
+  cell_size_ = support_ * (1.0 + kCellSkin);
+  sound_speed_ = params_.soundSpeed();
+  shear_modulus_ = params_.material.shearModulus();
+  time_ = params_.start_time;
+  const std::size_t n = particles_.size();
+  for (auto* v : {&hx_, &hy_, &hz_, &hvx_, &hvy_, &hvz_, &hrho_}) v->resize(n);
+  for (auto& v : hs_) v.resize(n);
+  for (auto* d : {&d0_, &d1_}) {
+    for (auto* v : {&d->ax, &d->ay, &d->az, &d->drho}) v->resize(n);
+    for (auto& v : d->ds) v.resize(n);
+  }
+  for (auto& v : stress_over_rho2_) v.resize(n);
+  kind_.resize(n);
+}
+
+std::size_t Solver::bytesPerParticle() const {
+  std::size_t fields = 0;
+  for (const auto& f : particles_.fields())
+    fields += static_cast<std::size_t>(f.components) * (f.type == FieldType::Float64 ? 8 : 4);
+  const std::size_t scratch = (7 + 6) * 8 + 2 * 10 * 8 + 6 * 8 + 4 /*kind*/ + 4 /*order*/;
+  const std::size_t permute_buffer = 8;
+  return fields + scratch + permute_buffer + grid_.bytesPerParticle();
+}
+
+Solver::State Solver::currentState() {
+  auto p = [&](std::string_view f, int c) { return particles_.f64(f, c).data(); };
+  State s{p(field::kPosition, 0), p(field::kPosition, 1), p(field::kPosition, 2),
+          p(field::kVelocity, 0), p(field::kVelocity, 1), p(field::kVelocity, 2),
+          p(field::kDensity, 0),  {}};
+  for (int c = 0; c < 6; ++c) s.s[c] = p(field::kDeviatoricStress, c);
+  return s;
+}
+
+Solver::State Solver::halfState() {
+  State s{hx_.data(), hy_.data(), hz_.data(), hvx_.data(), hvy_.data(), hvz_.data(), hrho_.data(),
+          {}};
+  for (int c = 0; c < 6; ++c) s.s[c] = hs_[c].data();
+  return s;
+}
+
+void Solver::sortParticles() {
+  grid_.build(particles_.f64(field::kPosition, 0), particles_.f64(field::kPosition, 1),
+              particles_.f64(field::kPosition, 2), cell_size_);
+  particles_.permute(grid_.sortedOrder());
+  auto k = particles_.i32(field::kKind);
+  std::copy(k.begin(), k.end(), kind_.begin());
+}
+
+// sigma/rho^2 of each particle with sigma = -P I + S (sand, S already on the yield surface)
+// or -max(P, 0) I (walls: dynamic boundary particles carry pressure only and never pull).
+void Solver::prepareStress(const State& s) {
+  const double rho0 = params_.material.density;
+  const double K = params_.bulk_modulus;
+  const auto n = static_cast<std::int64_t>(particles_.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double rho = s.rho[i];
+    const double inv = 1.0 / (rho * rho);
+    double p = K * (rho / rho0 - 1.0);
+    if (kind_[i] == kSand) {
+      Sym6 dev{s.s[0][i], s.s[1][i], s.s[2][i], s.s[3][i], s.s[4][i], s.s[5][i]};
+      p = std::max(p, yield_.tensionCutoffPressure());
+      stress_over_rho2_[0][i] = (dev[0] - p) * inv;
+      stress_over_rho2_[1][i] = (dev[1] - p) * inv;
+      stress_over_rho2_[2][i] = (dev[2] - p) * inv;
+      stress_over_rho2_[3][i] = dev[3] * inv;
+      stress_over_rho2_[4][i] = dev[4] * inv;
+      stress_over_rho2_[5][i] = dev[5] * inv;
+    } else {
+      p = std::max(p, 0.0);
+      stress_over_rho2_[0][i] = stress_over_rho2_[1][i] = stress_over_rho2_[2][i] = -p * inv;
+      stress_over_rho2_[3][i] = stress_over_rho2_[4][i] = stress_over_rho2_[5][i] = 0.0;
+    }
+  }
+}
+
+template <class Kernel>
+void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
+  prepareStress(s);
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  const double* mass = particles_.f64(field::kMass).data();
+  const double r2max = support_ * support_;
+  const ArtificialViscosity viscosity{params_.viscosity_alpha, params_.viscosity_beta,
+                                      params_.viscosity_epsilon, h_, sound_speed_};
+  const double gx0 = params_.gravity[0], gy0 = params_.gravity[1], gz0 = params_.gravity[2];
+  const auto& A = stress_over_rho2_;
+  const bool no_slip = params_.boundary_model == "no_slip";
+  std::uint64_t pairs = 0;
+#pragma omp parallel for schedule(static) reduction(+ : pairs)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
+    const double vxi = s.vx[i], vyi = s.vy[i], vzi = s.vz[i];
+    const double rhoi = s.rho[i];
+    PairSums sum;
+    std::uint64_t count = 0;
+    if (kind_[i] == kSand) {
+      const double Ai[6] = {A[0][i], A[1][i], A[2][i], A[3][i], A[4][i], A[5][i]};
+      // What a no-slip wall adds for this particle: its deviatoric stress, mirrored.
+      const double inv_rho2 = no_slip ? 1.0 / (rhoi * rhoi) : 0.0;
+      const double Si[6] = {s.s[0][i] * inv_rho2, s.s[1][i] * inv_rho2, s.s[2][i] * inv_rho2,
+                            s.s[3][i] * inv_rho2, s.s[4][i] * inv_rho2, s.s[5][i] * inv_rho2};
+      grid_.forEachCandidate(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+        const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= r2max || static_cast<std::int64_t>(j) == i) return;
+        ++count;
+        const double F = kernel.gradFactor(std::sqrt(r2));
+        const double gx = F * dx, gy = F * dy, gz = F * dz;
+        const double dvx = vxi - s.vx[j], dvy = vyi - s.vy[j], dvz = vzi - s.vz[j];
+        const double mj = mass[j], rhoj = s.rho[j];
+        sum.continuity(mj, dvx, dvy, dvz, gx, gy, gz);
+        const double pi = viscosity(dvx * dx + dvy * dy + dvz * dz, r2, rhoi, rhoj);
+        double Aij[6] = {Ai[0] + A[0][j], Ai[1] + A[1][j], Ai[2] + A[2][j],
+                         Ai[3] + A[3][j], Ai[4] + A[4][j], Ai[5] + A[5][j]};
+        if (kind_[j] == kSand) {
+          sum.velocityGradient(mj / rhoj, dvx, dvy, dvz, gx, gy, gz);
+        } else if (no_slip) {
+          // v_wall = -v_i mirrored across the wall, so v_ij = 2 v_i (wall at rest).
+          sum.velocityGradient(mj / rhoj, 2.0 * dvx, 2.0 * dvy, 2.0 * dvz, gx, gy, gz);
+          for (int c = 0; c < 6; ++c) Aij[c] += Si[c];
+        } else {
+          sum.velocityGradient(mj / rhoj, dvx, dvy, dvz, gx, gy, gz);
+        }
+        sum.momentum(mj, Aij, pi, gx, gy, gz);
+      });
+      const Sym6 dev{s.s[0][i], s.s[1][i], s.s[2][i], s.s[3][i], s.s[4][i], s.s[5][i]};
+      const Sym6 rate = jaumannRate(shear_modulus_, sum.L, dev);
+      for (int c = 0; c < 6; ++c) d.ds[c][i] = rate[c];
+      d.ax[i] = sum.ax + gx0;
+      d.ay[i] = sum.ay + gy0;
+      d.az[i] = sum.az + gz0;
+    } else {
+      // Dynamic boundary particle: only its density evolves (Crespo et al. 2007).
+      grid_.forEachCandidate(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+        if (kind_[j] != kSand) return;
+        const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= r2max) return;
+        ++count;
+        const double F = kernel.gradFactor(std::sqrt(r2));
+        sum.continuity(mass[j], vxi - s.vx[j], vyi - s.vy[j], vzi - s.vz[j], F * dx, F * dy,
+                       F * dz);
+      });
+      for (int c = 0; c < 6; ++c) d.ds[c][i] = 0.0;
+      d.ax[i] = d.ay[i] = d.az[i] = 0.0;
+    }
+    d.drho[i] = sum.drho;
+    pairs += count;
+  }
+  stats_.pairs = pairs;
+}
+
+void Solver::evaluate(const State& s, Derivatives& d) {
+  if (params_.kernel == "wendland_c2")
+    evaluate(WendlandC2(h_), s, d);
+  else
+    evaluate(CubicSpline(h_), s, d);
+}
+
+double Solver::stableTimeStep(const State& s, const Derivatives& d) {
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  double vmax2 = 0, amax2 = 0, ke = 0;
+  const double* mass = particles_.f64(field::kMass).data();
+#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2) reduction(+ : ke)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (kind_[i] != kSand) continue;
+    const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
+    const double a2 = d.ax[i] * d.ax[i] + d.ay[i] * d.ay[i] + d.az[i] * d.az[i];
+    vmax2 = std::max(vmax2, v2);
+    amax2 = std::max(amax2, a2);
+    ke += 0.5 * mass[i] * v2;
+  }
+  const double vmax = std::sqrt(vmax2), amax = std::sqrt(amax2);
+  double dt = params_.cfl * h_ / (sound_speed_ + vmax);
+  if (amax > 0) dt = std::min(dt, params_.force_cfl * std::sqrt(h_ / amax));
+  // No pair may close by more than the cell skin within one step (see kCellSkin).
+  if (vmax > 0) dt = std::min(dt, kCellSkin * support_ / (2.0 * vmax));
+  stats_.max_speed = vmax;
+  stats_.max_acceleration = amax;
+  stats_.kinetic_energy = ke;
+  return dt;
+}
+
+// The return mapping on the state of one sand particle. Where the equation of state gives a
+// pressure below the cone's apex (tension beyond the strength), Bui et al. (2008) reset the
+// stress; with pressure taken from density that reset must include the density, else a
+// particle that was pulled apart carries a density deficit that lets it later overlap its
+// neighbours before any pressure resists. So the density is lifted to the apex density.
+double Solver::applyReturnMap(double rho, Sym6& dev) const {
+  const double rho0 = params_.material.density, K = params_.bulk_modulus;
+  const double p = K * (rho / rho0 - 1.0);
+  const double effective = returnMap(yield_, p, dev);
+  return effective > p ? rho0 * (1.0 + effective / K) : rho;
+}
+
+void Solver::step() {
+  double t0 = now();
+  sortParticles();
+  double t1 = now();
+  phases_.sort += t1 - t0;
+
+  const State cur = currentState();
+  const State half = halfState();
+  evaluate(cur, d0_);
+  double t2 = now();
+  phases_.forces += t2 - t1;
+
+  const double dt = stableTimeStep(cur, d0_);
+  if (dt < params_.min_time_step)
+    throw GuardError(GuardKind::kTimeStepCollapse, step_, time_, -1, {0, 0, 0},
+                     "stable time step " + std::to_string(dt) + " s is below the floor " +
+                         std::to_string(params_.min_time_step) +
+                         " s (guards.min_time_step): look for particles being squeezed or "
+                         "accelerated violently in the last frame");
+  stats_.dt = dt;
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  const double hdt = 0.5 * dt;
+
+  // Predictor: half-step state from the derivatives at t^n.
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    half.rho[i] = cur.rho[i] + hdt * d0_.drho[i];
+    if (kind_[i] == kSand) {
+      half.x[i] = cur.x[i] + hdt * cur.vx[i];
+      half.y[i] = cur.y[i] + hdt * cur.vy[i];
+      half.z[i] = cur.z[i] + hdt * cur.vz[i];
+      half.vx[i] = cur.vx[i] + hdt * d0_.ax[i];
+      half.vy[i] = cur.vy[i] + hdt * d0_.ay[i];
+      half.vz[i] = cur.vz[i] + hdt * d0_.az[i];
+      Sym6 dev;
+      for (int c = 0; c < 6; ++c) dev[c] = cur.s[c][i] + hdt * d0_.ds[c][i];
+      half.rho[i] = applyReturnMap(half.rho[i], dev);
+      for (int c = 0; c < 6; ++c) half.s[c][i] = dev[c];
+    } else {
+      half.x[i] = cur.x[i];
+      half.y[i] = cur.y[i];
+      half.z[i] = cur.z[i];
+      half.vx[i] = half.vy[i] = half.vz[i] = 0.0;
+      for (int c = 0; c < 6; ++c) half.s[c][i] = 0.0;
+    }
+  }
+  double t3 = now();
+  phases_.integrate += t3 - t2;
+
+  evaluate(half, d1_);
+  double t4 = now();
+  phases_.forces += t4 - t3;
+
+  // Corrector: advance t^n -> t^n+1 with the half-step derivatives.
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    cur.rho[i] += dt * d1_.drho[i];
+    if (kind_[i] != kSand) continue;
+    const double vhx = cur.vx[i] + hdt * d1_.ax[i];
+    const double vhy = cur.vy[i] + hdt * d1_.ay[i];
+    const double vhz = cur.vz[i] + hdt * d1_.az[i];
+    cur.x[i] += dt * vhx;
+    cur.y[i] += dt * vhy;
+    cur.z[i] += dt * vhz;
+    cur.vx[i] += dt * d1_.ax[i];
+    cur.vy[i] += dt * d1_.ay[i];
+    cur.vz[i] += dt * d1_.az[i];
+    Sym6 dev;
+    for (int c = 0; c < 6; ++c) dev[c] = cur.s[c][i] + dt * d1_.ds[c][i];
+    cur.rho[i] = applyReturnMap(cur.rho[i], dev);
+    for (int c = 0; c < 6; ++c) cur.s[c][i] = dev[c];
+  }
+  time_ += dt;
+  ++step_;
+  double t5 = now();
+  phases_.integrate += t5 - t4;
+  checkGuards();
+  phases_.guards += now() - t5;
+}
+
+void Solver::checkGuards() const {
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
+             z = particles_.f64(field::kPosition, 2);
+  const auto vx = particles_.f64(field::kVelocity, 0), vy = particles_.f64(field::kVelocity, 1),
+             vz = particles_.f64(field::kVelocity, 2);
+  const auto rho = particles_.f64(field::kDensity);
+  const auto ids = particles_.i32(field::kId);
+  const double rho0 = params_.material.density;
+  const auto& lo = params_.domain_min;
+  const auto& hi = params_.domain_max;
+  // Find the first offending particle in index order, so the report is deterministic.
+  std::int64_t bad = n;
+  int what = 0;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (std::int64_t i = 0; i < n; ++i) {
+    double sum = x[i] + y[i] + z[i] + vx[i] + vy[i] + vz[i] + rho[i];
+    for (int c = 0; c < 6; ++c) sum += particles_.f64(field::kDeviatoricStress, c)[i];
+    const bool finite = std::isfinite(sum);
+    const bool inside = x[i] >= lo[0] && x[i] <= hi[0] && y[i] >= lo[1] && y[i] <= hi[1] &&
+                        z[i] >= lo[2] && z[i] <= hi[2];
+    const bool dense = std::abs(rho[i] / rho0 - 1.0) <= params_.density_band;
+    if (!finite || !inside || !dense) bad = std::min(bad, i);
+  }
+  if (bad == n) return;
+  const auto i = bad;
+  const std::array<double, 3> p{x[i], y[i], z[i]};
+  double sum = x[i] + y[i] + z[i] + vx[i] + vy[i] + vz[i] + rho[i];
+  for (int c = 0; c < 6; ++c) sum += particles_.f64(field::kDeviatoricStress, c)[i];
+  (void)what;
+  if (!std::isfinite(sum))
+    throw GuardError(GuardKind::kNotFinite, step_, time_, ids[i], p,
+                     "NaN or inf in position, velocity, density or stress: the time step may be "
+                     "too large (lower time.cfl) or the material too stiff for dp");
+  if (!(std::abs(rho[i] / rho0 - 1.0) <= params_.density_band))
+    throw GuardError(GuardKind::kDensityRunaway, step_, time_, ids[i], p,
+                     "density " + std::to_string(rho[i]) + " kg/m^3 is outside rho0 (1 +- " +
+                         std::to_string(params_.density_band) +
+                         "): raise the stiffness (pressure.factor) or lower time.cfl");
+  throw GuardError(GuardKind::kLeftDomain, step_, time_, ids[i], p,
+                   "the particle left the domain box; enlarge `domain` in the case file or "
+                   "check for a hole in the walls");
+}
+
+void Solver::updateDerivedFields() {
+  const auto rho = particles_.f64(field::kDensity);
+  auto p = particles_.f64(field::kPressure);
+  const auto kind = particles_.i32(field::kKind);
+  const double rho0 = params_.material.density, K = params_.bulk_modulus;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const double eos = K * (rho[i] / rho0 - 1.0);
+    p[i] = kind[i] == kSand ? std::max(eos, yield_.tensionCutoffPressure()) : std::max(eos, 0.0);
+  }
+}
+
+}  // namespace scree::solver
