@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "scree/geometry/primitives.h"
+
+#include <cmath>
+
+#include "scree/core/config.h"
+
+namespace scree::geometry {
+namespace {
+
+// Lattice index range covering [lo, hi] for points at (i + 1/2) dp.
+std::pair<long, long> range(double lo, double hi, double dp) {
+  return {static_cast<long>(std::floor(lo / dp - 0.5)), static_cast<long>(std::ceil(hi / dp - 0.5))};
+}
+double site(long i, double dp) { return (static_cast<double>(i) + 0.5) * dp; }
+
+std::array<double, 3> normalised(double x, double y, double z) {
+  const double n = std::sqrt(x * x + y * y + z * z);
+  if (n == 0) return {0, 0, 1};
+  return {x / n, y / n, z / n};
+}
+
+}  // namespace
+
+std::vector<LatticePoint> fillPoints(const ConfigNode& f, double dp) {
+  const std::string shape = f.choice("shape", {"box", "cylinder"});
+  std::vector<LatticePoint> out;
+  // Points on the boundary of the shape belong to it within this tolerance, so a box of
+  // exactly 20 dp holds 20 layers, not 19 or 21 through round-off.
+  const double eps = 1e-9 * dp;
+  if (shape == "box") {
+    const auto lo = f.vector3("min", dim::kLength);
+    const auto hi = f.vector3("max", dim::kLength);
+    for (int a = 0; a < 3; ++a)
+      if (!(hi[a] > lo[a])) f.fail("max", "a box's max must exceed its min on every axis");
+    const auto [i0, i1] = range(lo[0], hi[0], dp);
+    const auto [j0, j1] = range(lo[1], hi[1], dp);
+    const auto [k0, k1] = range(lo[2], hi[2], dp);
+    for (long k = k0; k <= k1; ++k)
+      for (long j = j0; j <= j1; ++j)
+        for (long i = i0; i <= i1; ++i) {
+          const double x = site(i, dp), y = site(j, dp), z = site(k, dp);
+          if (x > lo[0] - eps && x < hi[0] + eps && y > lo[1] - eps && y < hi[1] + eps &&
+              z > lo[2] - eps && z < hi[2] + eps)
+            out.push_back({{x, y, z}, {0, 0, 0}});
+        }
+  } else {
+    const auto c = f.vector3("center", dim::kLength);
+    const double r = f.quantity("radius", dim::kLength, Bounds::positive());
+    const double h = f.quantity("height", dim::kLength, Bounds::positive());
+    const auto [i0, i1] = range(c[0] - r, c[0] + r, dp);
+    const auto [j0, j1] = range(c[1] - r, c[1] + r, dp);
+    const auto [k0, k1] = range(c[2], c[2] + h, dp);
+    for (long k = k0; k <= k1; ++k)
+      for (long j = j0; j <= j1; ++j)
+        for (long i = i0; i <= i1; ++i) {
+          const double x = site(i, dp), y = site(j, dp), z = site(k, dp);
+          const double rx = x - c[0], ry = y - c[1];
+          if (rx * rx + ry * ry < r * r + eps && z > c[2] - eps && z < c[2] + h + eps)
+            out.push_back({{x, y, z}, {0, 0, 0}});
+        }
+  }
+  return out;
+}
+
+std::vector<LatticePoint> wallPoints(const ConfigNode& w, double dp, int layers) {
+  const std::string shape = w.choice("shape", {"floor", "open_box", "cylinder"});
+  std::vector<LatticePoint> out;
+  const double depth = layers * dp;
+  if (shape == "floor") {
+    const double level = w.quantity("level", dim::kLength, 0.0, Bounds{});
+    const auto c = w.vector3("center", dim::kLength, {0, 0, 0});
+    const double r = w.quantity("radius", dim::kLength, Bounds::positive());
+    // Staggered layers (Crespo et al. 2007): every other layer is shifted by dp/2 in x and y
+    // so that a sand particle cannot find a straight path between wall particles.
+    for (int layer = 0; layer < layers; ++layer) {
+      const double z = level - (layer + 0.5) * dp;
+      const double shift = (layer % 2) ? 0.5 * dp : 0.0;
+      const auto [i0, i1] = range(c[0] - r, c[0] + r, dp);
+      const auto [j0, j1] = range(c[1] - r, c[1] + r, dp);
+      for (long j = j0; j <= j1; ++j)
+        for (long i = i0; i <= i1; ++i) {
+          const double x = site(i, dp) + shift, y = site(j, dp) + shift;
+          if ((x - c[0]) * (x - c[0]) + (y - c[1]) * (y - c[1]) <= r * r)
+            out.push_back({{x, y, z}, {0, 0, 1}});
+        }
+    }
+  } else if (shape == "open_box") {
+    const auto lo = w.vector3("min", dim::kLength);
+    const auto hi = w.vector3("max", dim::kLength);
+    for (int a = 0; a < 3; ++a)
+      if (!(hi[a] > lo[a])) w.fail("max", "a box's max must exceed its min on every axis");
+    // Lattice points outside the inner box but within `depth` of it, up to its top: a shell
+    // of whole lattice layers, corners included, so there is no gap at edges.
+    const auto [i0, i1] = range(lo[0] - depth, hi[0] + depth, dp);
+    const auto [j0, j1] = range(lo[1] - depth, hi[1] + depth, dp);
+    const auto [k0, k1] = range(lo[2] - depth, hi[2], dp);
+    for (long k = k0; k <= k1; ++k)
+      for (long j = j0; j <= j1; ++j)
+        for (long i = i0; i <= i1; ++i) {
+          const double p[3] = {site(i, dp), site(j, dp), site(k, dp)};
+          double out_by[3];  // how far outside the box on each axis (0 inside)
+          bool inside = true, near = true;
+          for (int a = 0; a < 3; ++a) {
+            out_by[a] = p[a] < lo[a] ? p[a] - lo[a] : (p[a] > hi[a] ? p[a] - hi[a] : 0.0);
+            if (out_by[a] != 0.0) inside = false;
+            if (std::abs(out_by[a]) > depth) near = false;
+          }
+          if (inside || !near || p[2] > hi[2]) continue;
+          // Normal points from the solid back to the box (towards the sand).
+          const auto n = normalised(-out_by[0], -out_by[1], -out_by[2]);
+          out.push_back({{p[0], p[1], p[2]}, n});
+        }
+  } else {
+    const auto c = w.vector3("center", dim::kLength);
+    const double r = w.quantity("radius", dim::kLength, Bounds::positive());
+    const double h = w.quantity("height", dim::kLength, Bounds::positive());
+    const auto [i0, i1] = range(c[0] - r, c[0] + r, dp);
+    const auto [j0, j1] = range(c[1] - r, c[1] + r, dp);
+    const auto [k0, k1] = range(c[2], c[2] + h, dp);
+    const double rin = std::max(0.0, r - depth);
+    for (long k = k0; k <= k1; ++k)
+      for (long j = j0; j <= j1; ++j)
+        for (long i = i0; i <= i1; ++i) {
+          const double x = site(i, dp), y = site(j, dp), z = site(k, dp);
+          const double rx = x - c[0], ry = y - c[1];
+          const double rr = std::sqrt(rx * rx + ry * ry);
+          if (rr > r || rr < rin || z < c[2] || z > c[2] + h) continue;
+          out.push_back({{x, y, z}, normalised(rx, ry, 0.0)});
+        }
+  }
+  return out;
+}
+
+}  // namespace scree::geometry

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "scree/geometry/scene_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "scree/core/config.h"
+#include "scree/core/error.h"
+#include "scree/geometry/primitives.h"
+
+namespace scree::geometry {
+namespace {
+
+void appendParticles(ParticleSet& set, const std::vector<LatticePoint>& points, ParticleKind kind,
+                     int wall_id, double mass, double density) {
+  const std::size_t old = set.size();
+  set.resize(old + points.size());
+  auto x = set.f64(field::kPosition, 0), y = set.f64(field::kPosition, 1),
+       z = set.f64(field::kPosition, 2);
+  auto nx = set.f64(field::kNormal, 0), ny = set.f64(field::kNormal, 1),
+       nz = set.f64(field::kNormal, 2);
+  auto m = set.f64(field::kMass);
+  auto rho = set.f64(field::kDensity);
+  auto k = set.i32(field::kKind);
+  auto w = set.i32(field::kWallId);
+  auto id = set.i32(field::kId);
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const std::size_t i = old + p;
+    x[i] = points[p].position[0];
+    y[i] = points[p].position[1];
+    z[i] = points[p].position[2];
+    nx[i] = points[p].normal[0];
+    ny[i] = points[p].normal[1];
+    nz[i] = points[p].normal[2];
+    m[i] = mass;
+    rho[i] = density;
+    k[i] = kind;
+    w[i] = wall_id;
+    id[i] = static_cast<std::int32_t>(i);
+  }
+}
+
+}  // namespace
+
+BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
+  BuiltScene scene;
+  addStandardFields(scene.particles);
+  const double dp = params.particle_spacing;
+  const double rho0 = params.material.density;
+  const int default_layers = static_cast<int>(std::ceil(params.kernelSupportRadius() / dp - 1e-9));
+
+  double zmin = std::numeric_limits<double>::max(), zmax = std::numeric_limits<double>::lowest();
+  for (const ConfigNode& f : root.list("fills")) {
+    const std::string name = f.string("name", "fill" + std::to_string(scene.parts.size()));
+    const auto points = fillPoints(f, dp);
+    if (points.empty())
+      f.fail("shape", "the fill '" + name + "' holds no lattice point at dp = " +
+                          std::to_string(dp) + " m: make it larger than dp or lower dp");
+    const double volume_mass = rho0 * dp * dp * dp;
+    const auto total = f.optionalQuantity("mass", dim::kMass, Bounds::positive());
+    const double m = total ? *total / static_cast<double>(points.size()) : volume_mass;
+    appendParticles(scene.particles, points, kSand, -1, m, rho0);
+    scene.parts.push_back({name, "fill", points.size(), m * static_cast<double>(points.size())});
+    for (const auto& p : points) {
+      zmin = std::min(zmin, p.position[2] - 0.5 * dp);
+      zmax = std::max(zmax, p.position[2] + 0.5 * dp);
+    }
+  }
+  scene.fill_bottom = zmin;
+  scene.fill_top = zmax;
+
+  if (root.has("walls")) {
+    for (const ConfigNode& w : root.list("walls")) {
+      const std::string name = w.string("name", "wall" + std::to_string(params.wall_names.size()));
+      const long layers = w.integer("layers", default_layers, Bounds::closed(1, 20));
+      const auto points = wallPoints(w, dp, static_cast<int>(layers));
+      const int id = static_cast<int>(params.wall_names.size());
+      params.wall_names.push_back(name);
+      const double m = rho0 * dp * dp * dp;
+      appendParticles(scene.particles, points, kWall, id, m, rho0);
+      scene.parts.push_back({name, "wall", points.size(), m * static_cast<double>(points.size())});
+    }
+  }
+
+  params.max_height = zmax - zmin;
+
+  // The domain: given, or the particles' box grown on every side.
+  const auto x = scene.particles.f64(field::kPosition, 0);
+  const auto y = scene.particles.f64(field::kPosition, 1);
+  const auto z = scene.particles.f64(field::kPosition, 2);
+  std::array<double, 3> lo{*std::min_element(x.begin(), x.end()),
+                           *std::min_element(y.begin(), y.end()),
+                           *std::min_element(z.begin(), z.end())};
+  std::array<double, 3> hi{*std::max_element(x.begin(), x.end()),
+                           *std::max_element(y.begin(), y.end()),
+                           *std::max_element(z.begin(), z.end())};
+  if (auto d = root.optionalChild("domain")) {
+    params.domain_min = d->vector3("min", dim::kLength);
+    params.domain_max = d->vector3("max", dim::kLength);
+    for (int a = 0; a < 3; ++a)
+      if (!(params.domain_max[a] > params.domain_min[a]))
+        d->fail("max", "the domain's max must exceed its min on every axis");
+    for (int a = 0; a < 3; ++a)
+      if (lo[a] < params.domain_min[a] || hi[a] > params.domain_max[a])
+        d->fail("min", "the domain box does not hold every particle of the scene (particles span " +
+                           std::to_string(lo[a]) + " .. " + std::to_string(hi[a]) +
+                           " m on axis " + std::to_string(a) + ")");
+  } else {
+    const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+    const double margin = 0.25 * extent + 4.0 * dp;
+    for (int a = 0; a < 3; ++a) {
+      params.domain_min[a] = lo[a] - margin;
+      params.domain_max[a] = hi[a] + margin;
+    }
+  }
+  return scene;
+}
+
+}  // namespace scree::geometry
