@@ -1,1 +1,3 @@
+add_subdirectory(sphprep)
+add_subdirectory(sphrun)
 add_subdirectory(sphpost)

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: Apache-2.0
+// sphprep: case file -> scene file (particles + run parameters), with a pre-flight report.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "scree/core/config.h"
+#include "scree/core/error.h"
+#include "scree/core/log.h"
+#include "scree/core/run_parameters.h"
+#include "scree/geometry/scene_builder.h"
+#include "scree/io/atomic_file.h"
+#include "scree/io/files.h"
+
+namespace {
+
+// A rough rate for the cost estimate: full predictor-corrector particle-steps per second on
+// two cores (measured by sphbench; see docs/performance.md).
+constexpr double kEstimatedParticleStepsPerSecond = 1.0e6;
+
+void preflight(const scree::geometry::BuiltScene& scene, const scree::RunParameters& p) {
+  std::printf("Scene '%s' (case hash %s)\n", p.case_name.c_str(), p.case_hash.c_str());
+  std::printf("  %-24s %-6s %10s %12s\n", "part", "kind", "particles", "mass [kg]");
+  std::size_t total = 0;
+  for (const auto& part : scene.parts) {
+    std::printf("  %-24s %-6s %10zu %12.5g\n", part.name.c_str(), part.kind.c_str(),
+                part.particles, part.mass);
+    total += part.particles;
+  }
+  std::printf("  %-31s %10zu\n", "total", total);
+  std::printf("  domain box: (%.4g, %.4g, %.4g) .. (%.4g, %.4g, %.4g) m\n", p.domain_min[0],
+              p.domain_min[1], p.domain_min[2], p.domain_max[0], p.domain_max[1],
+              p.domain_max[2]);
+  const double h = p.smoothingLength();
+  const double c = p.soundSpeed();
+  const double dt = p.cfl * h / c;
+  const double steps = (p.end_time - p.start_time) / dt;
+  std::printf("  dp %.4g m, h %.4g m (%s, h/dp %.3g), support %.4g m\n", p.particle_spacing, h,
+              p.kernel.c_str(), p.smoothing_ratio, p.kernelSupportRadius());
+  std::printf("  bulk modulus K %.4g Pa (%s), shear modulus %.4g Pa, wave speed %.4g m/s\n",
+              p.bulk_modulus, p.pressure_model.c_str(), p.material.shearModulus(), c);
+  std::printf("  time step about %.3g s (CFL %.2g): %.3g steps to t = %.3g s\n", dt, p.cfl, steps,
+              p.end_time);
+  const double cost = steps * static_cast<double>(total) / kEstimatedParticleStepsPerSecond;
+  std::printf("  estimated cost: %.3g particle-steps, about %.0f s on 2 cores\n",
+              steps * static_cast<double>(total), cost);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "sphprep: turn a case file into a scene for sphrun.\n"
+      "Reads CASE.yaml (material, pressure model, kernel, viscosity, time, gravity, fills and\n"
+      "walls; every quantity with its unit), lays sand and boundary particles on the scene's\n"
+      "lattice, prints a pre-flight report (particles per part, mass, domain, time step, cost)\n"
+      "and writes OUT/scene.h5 (HDF5) with OUT/scene.xdmf to look at it in ParaView."};
+  std::string case_path;
+  std::string out_dir = ".";
+  std::vector<std::string> overrides;
+  bool quiet = false;
+  app.add_option("case", case_path, "case file (YAML), e.g. cases/column_collapse_a0.9/case.yaml")
+      ->required();
+  app.add_option("-o,--output", out_dir, "folder for scene.h5 (default: current folder)");
+  app.add_option("--set", overrides,
+                 "override a case key, e.g. --set material.phi=32deg --set dp=0.01")
+      ->take_all();
+  app.add_flag("-q,--quiet", quiet, "print only errors");
+  CLI11_PARSE(app, argc, argv);
+  scree::log::setQuiet(quiet);
+
+  try {
+    const auto file = scree::CaseFile::load(case_path, overrides);
+    const auto root = file.root();
+    scree::RunParameters params = scree::parseRunParameters(root);
+    auto scene = scree::geometry::buildScene(root, params);
+    file.requireAllUsed();
+    params.case_hash = file.hash();
+    params.case_text = file.text();
+    scree::resolveBulkModulus(params);
+    if (!quiet) preflight(scene, params);
+
+    scree::io::ensureWritableFolder(out_dir);
+    const std::string scene_path = (std::filesystem::path(out_dir) / "scene.h5").string();
+    scree::io::writeScene(scene_path, {params, scene.particles});
+    scree::io::writeXdmfSeries((std::filesystem::path(out_dir) / "scene.xdmf").string(),
+                               {"scene.h5"}, {scree::io::FrameInfo{0, params.start_time, 0}},
+                               {scene.particles.size()}, scene.particles.fields());
+    if (!quiet) std::printf("wrote %s (and scene.xdmf for ParaView)\n", scene_path.c_str());
+  } catch (const scree::InputError& e) {
+    std::fprintf(stderr, "sphprep: error: %s\n", e.what());
+    return 2;
+  } catch (const scree::Error& e) {
+    std::fprintf(stderr, "sphprep: error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

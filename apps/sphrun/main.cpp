@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: Apache-2.0
+// sphrun: scene file -> frames (elastic-perfectly-plastic SPH over time).
+#include <omp.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "run_loop.h"
+#include "scree/core/error.h"
+#include "scree/core/log.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "sphrun: run a scene made by sphprep.\n"
+      "Writes OUT/frame_NNNNN.h5 every output interval, OUT/frames.xdmf (open it in ParaView\n"
+      "for the whole time series) and OUT/checkpoint.h5 after every frame; --resume continues\n"
+      "from the checkpoint and ends bit-identical to an uninterrupted run (same thread count\n"
+      "not required: the pair loop gathers per particle, so results do not depend on it).\n"
+      "\n"
+      "Exit codes:\n"
+      "   0  finished\n"
+      "   1  bad command line\n"
+      "   2  bad input: unreadable, truncated or other-version scene or checkpoint\n"
+      "   3  input/output failure (read-only or full disk, missing folder)\n"
+      "  10  guard: NaN or inf in a field\n"
+      "  11  guard: a particle left the domain box\n"
+      "  12  guard: the stable time step fell below guards.min_time_step\n"
+      "  13  guard: density left rho0 (1 +- guards.density_band)\n"
+      "A guard writes the state where it tripped as one more frame, and prints the step,\n"
+      "time, particle id and position."};
+  scree::app::RunOptions opt;
+  int threads = 0;
+  bool quiet = false;
+  app.add_option("scene", opt.scene_path, "scene file from sphprep (default: scene.h5)");
+  app.add_option("-o,--output", opt.out_dir, "folder for frames and checkpoint (default: frames)");
+  app.add_flag("--resume", opt.resume, "continue from OUT/checkpoint.h5");
+  app.add_option("--threads", threads, "OpenMP threads (default: all cores)");
+  app.add_option("--max-steps", opt.max_steps, "stop after this many steps (for tests)");
+  app.add_option("--progress-seconds", opt.progress_seconds, "wall time between progress lines");
+  app.add_flag("-q,--quiet", quiet, "print only errors");
+  CLI11_PARSE(app, argc, argv);
+  scree::log::setQuiet(quiet);
+  if (threads > 0) omp_set_num_threads(threads);
+  try {
+    return scree::app::run(opt);
+  } catch (const scree::IoError& e) {
+    std::fprintf(stderr, "sphrun: error: %s\n", e.what());
+    return 3;
+  } catch (const scree::Error& e) {
+    std::fprintf(stderr, "sphrun: error: %s\n", e.what());
+    return 2;
+  }
+}

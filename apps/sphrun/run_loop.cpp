@@ -1,0 +1,204 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "run_loop.h"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "scree/core/error.h"
+#include "scree/core/log.h"
+#include "scree/io/atomic_file.h"
+#include "scree/io/files.h"
+#include "scree/solver/guards.h"
+#include "scree/solver/solver.h"
+
+namespace scree::app {
+namespace {
+
+namespace fs = std::filesystem;
+using io::FrameInfo;
+
+class FrameWriter {
+ public:
+  FrameWriter(std::string dir, const RunParameters& params) : dir_(std::move(dir)), params_(params) {}
+
+  void write(const FrameInfo& info, ParticleSet& particles) {
+    io::writeFrame(path(io::frameFileName(info.index)), info, params_, particles);
+    if (static_cast<std::size_t>(info.index) < infos_.size()) infos_.resize(info.index);
+    infos_.push_back(info);
+    std::vector<std::string> files;
+    std::vector<std::size_t> counts;
+    for (const auto& i : infos_) {
+      files.push_back(io::frameFileName(i.index));
+      counts.push_back(particles.size());
+    }
+    std::vector<FieldSpec> frame_fields;
+    for (const auto& f : particles.fields())
+      if (f.in_frames) frame_fields.push_back(f);
+    io::writeXdmfSeries(path("frames.xdmf"), files, infos_, counts, frame_fields);
+  }
+  // Frames already written before a checkpoint, restored on --resume.
+  void restore(std::vector<FrameInfo> infos) { infos_ = std::move(infos); }
+  const std::vector<FrameInfo>& infos() const { return infos_; }
+  std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+
+ private:
+  std::string dir_;
+  const RunParameters& params_;
+  std::vector<FrameInfo> infos_;
+};
+
+// solver_state of a checkpoint: the frames written so far, as (index, time, step) triples.
+std::vector<double> encodeFrames(const std::vector<io::FrameInfo>& infos) {
+  std::vector<double> out;
+  for (const auto& i : infos) {
+    out.push_back(i.index);
+    out.push_back(i.time);
+    out.push_back(static_cast<double>(i.step));
+  }
+  return out;
+}
+std::vector<io::FrameInfo> decodeFrames(const std::vector<double>& s, const std::string& file) {
+  if (s.size() % 3 != 0) throw FormatError(file, "checkpoint's frame list is damaged");
+  std::vector<io::FrameInfo> out;
+  for (std::size_t k = 0; k < s.size(); k += 3)
+    out.push_back({static_cast<int>(s[k]), s[k + 1], static_cast<long>(s[k + 2])});
+  return out;
+}
+
+std::string formatDuration(double s) {
+  char buf[32];
+  if (!std::isfinite(s)) return "?";
+  if (s < 120)
+    std::snprintf(buf, sizeof buf, "%.0fs", s);
+  else if (s < 7200)
+    std::snprintf(buf, sizeof buf, "%.0fm%02.0fs", std::floor(s / 60), std::fmod(s, 60));
+  else
+    std::snprintf(buf, sizeof buf, "%.1fh", s / 3600);
+  return buf;
+}
+
+}  // namespace
+
+int run(const RunOptions& opt) {
+  io::Scene scene = io::readScene(opt.scene_path);
+  RunParameters& params = scene.params;
+  ParticleSet& particles = scene.particles;
+  io::ensureWritableFolder(opt.out_dir);
+  FrameWriter frames(opt.out_dir, params);
+  const std::string checkpoint_path = frames.path("checkpoint.h5");
+
+  double next_output = params.start_time;
+  int next_index = 0;
+  double start_time = params.start_time;
+  long start_step = 0;
+  if (opt.resume) {
+    if (!fs::exists(checkpoint_path))
+      throw IoError(checkpoint_path, "no checkpoint to resume from (run without --resume)");
+    io::Checkpoint cp = io::readCheckpoint(checkpoint_path);
+    if (cp.params.case_hash != params.case_hash)
+      throw FormatError(checkpoint_path, "checkpoint is of case '" + cp.params.case_name +
+                                             "' (hash " + cp.params.case_hash +
+                                             ") but the scene is of case '" + params.case_name +
+                                             "' (hash " + params.case_hash +
+                                             "): resume with the scene it was made from");
+    ParticleSet restored = std::move(cp.particles);
+    addStandardFields(restored);  // fields not in checkpoints (pressure) come back as zeros
+    particles = std::move(restored);
+    frames.restore(decodeFrames(cp.solver_state, checkpoint_path));
+    start_time = cp.time;
+    start_step = cp.step;
+    next_output = cp.next_output_time;
+    next_index = cp.last_frame.index + 1;
+    log::info("resuming at t = " + std::to_string(cp.time) + " s, step " +
+              std::to_string(cp.step));
+  }
+
+  solver::Solver solver(params, particles);
+  solver.setClock(start_time, start_step);
+
+  auto writeCheckpoint = [&] {
+    io::Checkpoint cp;
+    cp.last_frame = frames.infos().back();
+    cp.time = solver.time();
+    cp.step = solver.stepCount();
+    cp.next_output_time = next_output;
+    cp.solver_state = encodeFrames(frames.infos());
+    cp.params = params;
+    cp.particles = particles;
+    io::writeCheckpoint(checkpoint_path, cp);
+  };
+  auto writeFrame = [&] {
+    solver.updateDerivedFields();
+    frames.write({next_index, solver.time(), solver.stepCount()}, particles);
+    ++next_index;
+  };
+
+  if (!opt.resume) {
+    writeFrame();
+    next_output += params.output_interval;
+    writeCheckpoint();
+  }
+
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto last_progress = wall0;
+  const long steps0 = solver.stepCount();
+  const double sim0 = solver.time();
+  // Times are compared with a tolerance of a millionth of the interval so that the
+  // accumulated sum of dt hitting an output time exactly does not skip it.
+  const double tol = 1e-6 * params.output_interval;
+  try {
+    while (solver.time() < params.end_time - tol) {
+      if (opt.max_steps >= 0 && solver.stepCount() - steps0 >= opt.max_steps) break;
+      solver.step();
+      if (solver.time() >= next_output - tol) {
+        writeFrame();
+        while (next_output <= solver.time() + tol) next_output += params.output_interval;
+        writeCheckpoint();
+      }
+      const auto now = std::chrono::steady_clock::now();
+      const double since = std::chrono::duration<double>(now - last_progress).count();
+      if (since >= opt.progress_seconds) {
+        last_progress = now;
+        const double wall = std::chrono::duration<double>(now - wall0).count();
+        const double steps = static_cast<double>(solver.stepCount() - steps0);
+        const double rate = steps * static_cast<double>(particles.size()) / wall;
+        const double eta = (params.end_time - solver.time()) / (solver.time() - sim0) * wall;
+        char line[200];
+        std::snprintf(line, sizeof line,
+                      "t %.4f / %.4f s  step %ld  dt %.3g s  %.3g particle-steps/s  "
+                      "v_max %.3g m/s  ETA %s",
+                      solver.time(), params.end_time, solver.stepCount(), solver.lastStats().dt,
+                      rate, solver.lastStats().max_speed, formatDuration(eta).c_str());
+        log::progress(line);
+      }
+    }
+  } catch (const solver::GuardError& e) {
+    log::endProgress();
+    log::error(e.what());
+    writeFrame();
+    log::error("wrote the state at the guard as " + frames.path(io::frameFileName(next_index - 1)) +
+               " for inspection (open frames.xdmf in ParaView)");
+    return e.exitCode();
+  }
+  log::endProgress();
+  // The last state is always a frame, so post-processing sees the end of the run.
+  if (frames.infos().back().step != solver.stepCount()) {
+    writeFrame();
+    writeCheckpoint();
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double steps = static_cast<double>(solver.stepCount() - steps0);
+  log::info("done: t = " + std::to_string(solver.time()) + " s in " +
+            std::to_string(solver.stepCount()) + " steps, " + std::to_string(next_index) +
+            " frames, wall " + formatDuration(wall) + ", " +
+            std::to_string(steps * static_cast<double>(particles.size()) / std::max(wall, 1e-9)) +
+            " particle-steps/s");
+  return 0;
+}
+
+}  // namespace scree::app
