@@ -55,7 +55,14 @@ int main(int argc, char** argv) {
       "Reads CASE.yaml (material, pressure model, kernel, viscosity, time, gravity, fills and\n"
       "walls; every quantity with its unit), lays sand and boundary particles on the scene's\n"
       "lattice, prints a pre-flight report (particles per part, mass, domain, time step, cost)\n"
-      "and writes OUT/scene.h5 (HDF5) with OUT/scene.xdmf to look at it in ParaView."};
+      "and writes OUT/scene.h5 (HDF5) with OUT/scene.xdmf to look at it in ParaView.\n"
+      "\n"
+      "Exit codes:\n"
+      "   0  scene written\n"
+      "   1  bad command line\n"
+      "   2  bad case file: unreadable, empty or malformed YAML, unknown or missing key, wrong\n"
+      "      unit, value out of range (the message names file, line and key)\n"
+      "   3  any other failure, e.g. the output folder cannot be written"};
   std::string case_path;
   std::string out_dir = ".";
   std::vector<std::string> overrides;
@@ -67,7 +74,12 @@ int main(int argc, char** argv) {
                  "override a case key, e.g. --set material.phi=32deg --set dp=0.01")
       ->take_all();
   app.add_flag("-q,--quiet", quiet, "print only errors");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help is a "success" parse error; anything else is exit status 1, as --help says.
+    return app.exit(e) == 0 ? 0 : 1;
+  }
   scree::log::setQuiet(quiet);
 
   try {

@@ -38,7 +38,12 @@ int main(int argc, char** argv) {
   app.add_option("--max-steps", opt.max_steps, "stop after this many steps (for tests)");
   app.add_option("--progress-seconds", opt.progress_seconds, "wall time between progress lines");
   app.add_flag("-q,--quiet", quiet, "print only errors");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help is a "success" parse error; anything else is exit status 1, as --help says.
+    return app.exit(e) == 0 ? 0 : 1;
+  }
   scree::log::setQuiet(quiet);
   if (threads > 0) omp_set_num_threads(threads);
   try {

@@ -3,8 +3,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -18,6 +22,22 @@ class ConfigContext {
   std::string text;
   std::set<std::string> used;  // dotted paths read by the program
   bool bare_numbers_are_si = false;  // the case declared `units: SI`
+  // Dotted paths set by --set, each with its assignment as typed ("material.rho=-1").
+  std::map<std::string, std::string> overrides;
+
+  // The --set assignment that set this path or a section above it; null if none.
+  const std::string* overrideFor(const std::string& path) const {
+    for (const auto& [key, assignment] : overrides)
+      if (path == key || (path.size() > key.size() && path.compare(0, key.size(), key) == 0 &&
+                          path[key.size()] == '.'))
+        return &assignment;
+    return nullptr;
+  }
+  // "case.yaml" or "case.yaml (--set material.rho=-1)" for a value from the command line.
+  std::string origin(const std::string& path) const {
+    const std::string* o = overrideFor(path);
+    return o ? file + " (--set " + *o + ")" : file;
+  }
 };
 
 namespace {
@@ -67,12 +87,19 @@ bool isIndex(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
-void applyOverride(YAML::Node root, const std::string& assignment, const std::string& file) {
+void applyOverride(YAML::Node root, const std::string& assignment, ConfigContext& ctx) {
+  const std::string& file = ctx.file;
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError(file, 0, assignment,
                      "--set expects KEY=VALUE with a dotted key, e.g. --set material.phi=32deg");
-  const auto parts = splitDotted(assignment.substr(0, eq));
+  const std::string dotted = assignment.substr(0, eq);
+  const auto parts = splitDotted(dotted);
+  for (const auto& part : parts)
+    if (part.empty())
+      throw InputError(file, 0, dotted,
+                       "--set key has an empty part; write sections and keys joined by single "
+                       "dots, e.g. --set material.phi=32deg");
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
@@ -82,8 +109,15 @@ void applyOverride(YAML::Node root, const std::string& assignment, const std::st
   }
   // Walk with copies of handles: yaml-cpp nodes are references into the same tree.
   std::vector<YAML::Node> chain{root};
+  std::string walked;
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
     YAML::Node cur = chain.back();
+    if (cur.IsDefined() && !cur.IsNull() && !cur.IsMap() && !cur.IsSequence())
+      throw InputError(file, 0, dotted,
+                       "--set cannot go inside '" + walked +
+                           "': it is a single value, not a section; set '" + walked +
+                           "' itself or check the key");
+    walked += (walked.empty() ? "" : ".") + parts[k];
     YAML::Node next;
     if (cur.IsSequence() && isIndex(parts[k])) {
       const auto idx = std::stoul(parts[k]);
@@ -98,6 +132,11 @@ void applyOverride(YAML::Node root, const std::string& assignment, const std::st
     chain.push_back(next);
   }
   YAML::Node last = chain.back();
+  if (last.IsDefined() && !last.IsNull() && !last.IsMap() && !last.IsSequence())
+    throw InputError(file, 0, dotted,
+                     "--set cannot go inside '" + walked +
+                         "': it is a single value, not a section; set '" + walked +
+                         "' itself or check the key");
   if (last.IsSequence() && isIndex(parts.back())) {
     const auto idx = std::stoul(parts.back());
     if (idx >= last.size())
@@ -106,6 +145,59 @@ void applyOverride(YAML::Node root, const std::string& assignment, const std::st
   } else {
     last[parts.back()] = value;
   }
+  ctx.overrides[dotted] = assignment;
+}
+
+// Every map key must be a plain word: a list or map as a key (YAML's '? ...' form) is an
+// error here, before anything reads the keys as text.
+void checkKeys(const YAML::Node& node, const std::string& file) {
+  if (node.IsMap()) {
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      if (!it->first.IsScalar())
+        throw InputError(file, it->first.Mark().line + 1, "",
+                         "a key must be a plain name (e.g. 'rho:'), not a list or map");
+      checkKeys(it->second, file);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) checkKeys(node[i], file);
+  }
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// For a missing key: a key of the same map that looks like a misspelling of it.
+std::string similarKeyHint(const YAML::Node& map, std::string_view key) {
+  if (!map.IsMap()) return {};
+  const std::string want(key);
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string have = it->first.as<std::string>();
+    if (have != want && editDistance(have, want) <= (want.size() > 3 ? 2u : 1u))
+      return "; this section has '" + have + "' (line " +
+             std::to_string(it->first.Mark().line + 1) + "): is it misspelt '" + want + "'?";
+  }
+  return {};
+}
+
+// yaml-cpp's parser messages name the symptom; add where to look.
+std::string yamlHint(const std::string& msg) {
+  return "malformed YAML: " + msg +
+         " (check the indentation on this line and the one before: nested keys are indented "
+         "by spaces, never tabs, under their section, and each entry is 'key: value')";
 }
 
 void collectKeys(const YAML::Node& node, const std::string& path,
@@ -158,9 +250,12 @@ int ConfigNode::line(std::string_view key) const {
 }
 
 void ConfigNode::fail(std::string_view key, const std::string& message) const {
+  const std::string path = keyPath(key);
+  // A value from --set has no line in the file: name the assignment instead.
+  if (ctx_->overrideFor(path)) throw InputError(ctx_->origin(path), 0, path, message);
   const int l = line(key);
-  throw InputError(ctx_->file + (l == 0 && !key.empty() && has(key) ? " (--set)" : ""), l,
-                   keyPath(key), message);
+  throw InputError(ctx_->file + (l == 0 && !key.empty() && has(key) ? " (--set)" : ""), l, path,
+                   message);
 }
 
 bool ConfigNode::has(std::string_view key) const {
@@ -189,7 +284,7 @@ std::vector<std::string> ConfigNode::keys() const {
 
 ConfigNode ConfigNode::child(std::string_view key) const {
   auto n = get(key);
-  if (!n) fail(key, "required section is missing");
+  if (!n) fail(key, "required section is missing" + similarKeyHint(*node_, key));
   if (!n->IsMap()) fail(key, "expected a map of keys");
   return ConfigNode(ctx_, n, keyPath(key));
 }
@@ -201,7 +296,7 @@ std::optional<ConfigNode> ConfigNode::optionalChild(std::string_view key) const 
 
 std::vector<ConfigNode> ConfigNode::list(std::string_view key) const {
   auto n = get(key);
-  if (!n) fail(key, "required list is missing");
+  if (!n) fail(key, "required list is missing" + similarKeyHint(*node_, key));
   if (!n->IsSequence()) fail(key, "expected a list (lines starting with '- ')");
   std::vector<ConfigNode> out;
   for (std::size_t i = 0; i < n->size(); ++i) {
@@ -222,8 +317,10 @@ std::optional<double> ConfigNode::optionalQuantity(std::string_view key, const D
   std::string reason;
   auto q = parseQuantity(text, &reason);
   if (!q) fail(key, reason);
-  if (q->dimension == dim::kNone && ctx_->bare_numbers_are_si && !(d == dim::kNone)) {
-    // `units: SI` lets a bare number stand for SI, and for degrees where an angle is meant.
+  const bool bare_is_si = ctx_->bare_numbers_are_si || ctx_->overrideFor(keyPath(key));
+  if (q->dimension == dim::kNone && bare_is_si && !(d == dim::kNone)) {
+    // `units: SI` (or a value from --set) lets a bare number stand for SI, and for degrees
+    // where an angle is meant.
     if (d == dim::kAngle) q->si_value *= 3.14159265358979323846 / 180.0;
     q->dimension = d;
   }
@@ -240,8 +337,9 @@ std::optional<double> ConfigNode::optionalQuantity(std::string_view key, const D
 
 double ConfigNode::quantity(std::string_view key, const Dimension& d, Bounds b) const {
   auto v = optionalQuantity(key, d, b);
-  if (!v) fail(key, "required value is missing (e.g. '" + std::string(key) + ": 1 " +
-                        exampleUnit(d) + "')");
+  if (!v)
+    fail(key, "required value is missing (e.g. '" + std::string(key) + ": 1 " + exampleUnit(d) +
+                  "')" + similarKeyHint(*node_, key));
   return *v;
 }
 
@@ -262,7 +360,9 @@ std::array<double, 3> ConfigNode::vector3(std::string_view key, const Dimension&
 
 std::array<double, 3> ConfigNode::vector3(std::string_view key, const Dimension& d) const {
   auto n = get(key);
-  if (!n) fail(key, "required vector is missing (e.g. '0 0 -9.81 " + exampleUnit(d) + "')");
+  if (!n)
+    fail(key, "required vector is missing (e.g. '0 0 -9.81 " + exampleUnit(d) + "')" +
+                  similarKeyHint(*node_, key));
   std::vector<std::string> parts;
   if (n->IsSequence()) {
     for (std::size_t i = 0; i < n->size(); ++i) parts.push_back((*n)[i].as<std::string>());
@@ -288,7 +388,8 @@ std::array<double, 3> ConfigNode::vector3(std::string_view key, const Dimension&
   for (int c = 0; c < 3; ++c) {
     auto q = parseQuantity(parts[static_cast<std::size_t>(c)], &reason);
     if (!q) fail(key, reason);
-    if (q->dimension == dim::kNone && last->dimension == dim::kNone && ctx_->bare_numbers_are_si) {
+    if (q->dimension == dim::kNone && last->dimension == dim::kNone &&
+        (ctx_->bare_numbers_are_si || ctx_->overrideFor(keyPath(key)))) {
       q->dimension = d;
       if (d == dim::kAngle) q->si_value *= 3.14159265358979323846 / 180.0;
     }
@@ -307,7 +408,7 @@ std::array<double, 3> ConfigNode::vector3(std::string_view key, const Dimension&
 
 double ConfigNode::number(std::string_view key, Bounds b) const {
   auto n = get(key);
-  if (!n) fail(key, "required number is missing");
+  if (!n) fail(key, "required number is missing" + similarKeyHint(*node_, key));
   double v = 0;
   try {
     v = n->as<double>();
@@ -352,7 +453,7 @@ bool ConfigNode::boolean(std::string_view key, bool fallback) const {
 
 std::string ConfigNode::string(std::string_view key) const {
   auto n = get(key);
-  if (!n) fail(key, "required value is missing");
+  if (!n) fail(key, "required value is missing" + similarKeyHint(*node_, key));
   if (!n->IsScalar()) fail(key, "expected a single value");
   return n->as<std::string>();
 }
@@ -390,6 +491,11 @@ std::string ConfigNode::choice(std::string_view key, std::initializer_list<std::
 }
 
 CaseFile CaseFile::load(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path, 0, "",
+                     "is a folder, not a case file; pass the case's YAML file, e.g. " +
+                         (std::filesystem::path(path) / "case.yaml").string());
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", "cannot open the case file (does it exist?)");
   std::stringstream buf;
@@ -407,7 +513,7 @@ CaseFile CaseFile::fromString(const std::string& text, const std::string& name,
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(name, e.mark.line + 1, "", "malformed YAML: " + e.msg);
+    throw InputError(name, e.mark.line + 1, "", yamlHint(e.msg));
   } catch (const YAML::Exception& e) {
     throw InputError(name, 0, "", std::string("malformed YAML: ") + e.what());
   }
@@ -415,11 +521,12 @@ CaseFile CaseFile::fromString(const std::string& text, const std::string& name,
     throw InputError(name, 0, "", "the case file is empty; see cases/*/case.yaml for examples");
   if (!root.IsMap())
     throw InputError(name, root.Mark().line + 1, "",
-                     "a case file is a map of sections (material:, solver:, ...)");
+                     "a case file is a map of sections (material:, time:, ...)");
   for (const auto& o : overrides) {
-    applyOverride(root, o, name);
+    applyOverride(root, o, *c.ctx_);
     c.ctx_->text += "\n# --set " + o;
   }
+  checkKeys(root, name);
   c.root_ = std::make_shared<YAML::Node>(root);
   // Every case states its units: `units: SI` (bare numbers are SI, angles in degrees) or
   // `units: explicit` (every quantity carries its unit).
@@ -443,7 +550,7 @@ void CaseFile::requireAllUsed() const {
   collectKeys(*root_, "", all);
   for (const auto& [path, line] : all) {
     if (ctx_->used.count(path)) continue;
-    throw InputError(ctx_->file, line, path,
+    throw InputError(ctx_->origin(path), ctx_->overrideFor(path) ? 0 : line, path,
                      "unknown key (misspelt, or not used by this kind of entry); "
                      "remove it or check the case file reference in README.md");
   }

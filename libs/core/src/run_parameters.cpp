@@ -2,6 +2,7 @@
 #include "scree/core/run_parameters.h"
 
 #include <cmath>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "scree/core/config.h"
@@ -57,11 +58,22 @@ RunParameters parseRunParameters(const ConfigNode& root) {
   p.force_cfl = t.number("force_cfl", p.force_cfl, Bounds{0.0, 1.0, true});
   p.start_time = t.quantity("start", dim::kTime, 0.0, Bounds::nonNegative());
   p.end_time = t.quantity("end", dim::kTime, Bounds::positive());
-  if (!(p.end_time > p.start_time))
-    t.fail("end", "the end time must come after the start time (" +
-                      std::to_string(p.start_time) + " s)");
+  if (!(p.end_time > p.start_time)) {
+    std::ostringstream msg;
+    msg << "the end time " << p.end_time << " s must come after the start time "
+        << p.start_time << " s: raise time.end or lower time.start";
+    t.fail("end", msg.str());
+  }
   p.output_interval = t.quantity("output_interval", dim::kTime, Bounds::positive());
   p.gravity = root.vector3("gravity", dim::kAcceleration, p.gravity);
+  if (p.pressure_model == "lithostatic" &&
+      !(p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] + p.gravity[2] * p.gravity[2] >
+        0)) {
+    root.fail("gravity",
+              "is zero, but pressure model 'lithostatic' (the default) takes K from "
+              "rho0 |g| H_max; give gravity, or set 'pressure: {model: elastic}' "
+              "(K = E / (3 (1 - 2 nu)))");
+  }
 
   if (auto g = root.optionalChild("guards")) {
     p.density_band = g->number("density_band", p.density_band, Bounds{0.0, 10.0, true});

@@ -383,6 +383,9 @@ template <class Build>
 auto readFile(const std::string& path, const std::string& expected_kind, Build build) {
   h5::silenceErrors();
   std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw IoError(path, "is a folder, not a " + expected_kind + " file; pass the file itself (" +
+                            std::string(kindHint(expected_kind)) + ")");
   if (!fs::is_regular_file(path, ec))
     throw IoError(path, "no such file; check the path (" + std::string(kindHint(expected_kind)) +
                             ")");
