@@ -1,0 +1,143 @@
+# SPDX-License-Identifier: Apache-2.0
+# The programs on bad inputs: each test runs a built program through check.sh, which checks
+# the exit status and that stderr names the file or key and says what to change. Tiny
+# scenes (dp = 20 mm, 0.02 s) keep them fast.
+set(check ${CMAKE_CURRENT_SOURCE_DIR}/check.sh)
+set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/inputs)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(fixtures ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
+set(case_file ${PROJECT_SOURCE_DIR}/cases/column_collapse_a0.9/case.yaml)
+set(sphprep $<TARGET_FILE:sphprep>)
+set(sphrun $<TARGET_FILE:sphrun>)
+set(sphpost $<TARGET_FILE:sphpost>)
+set(coarse --set dp=0.02 --set time.end=0.02 --set time.output_interval=0.01)
+
+# scree_app_test(NAME CODE <exit status> [MATCH <ERE>...] [FIXTURE] COMMAND <program> <args>...)
+function(scree_app_test name)
+  cmake_parse_arguments(T "FIXTURE" "CODE" "MATCH;COMMAND" ${ARGN})
+  set(args)
+  foreach(m IN LISTS T_MATCH)
+    list(APPEND args --match "${m}")
+  endforeach()
+  add_test(NAME apps.${name} COMMAND bash ${check} --code ${T_CODE} ${args} -- ${T_COMMAND})
+  set_tests_properties(apps.${name} PROPERTIES LABELS unit TIMEOUT 120)
+  if(T_FIXTURE)
+    set_tests_properties(apps.${name} PROPERTIES FIXTURES_REQUIRED scree_app_fixtures)
+  endif()
+endfunction()
+
+# A tiny valid scene and frames, a scene of another format version, a truncated frame.
+add_test(NAME apps.fixtures
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_fixtures.sh $<TARGET_FILE_DIR:sphrun>
+                 ${case_file} ${fixtures})
+set_tests_properties(apps.fixtures PROPERTIES LABELS unit TIMEOUT 120
+                                              FIXTURES_SETUP scree_app_fixtures)
+
+# --help, and a bad command line (exit status 1 as --help says).
+foreach(program sphprep sphrun sphpost)
+  scree_app_test(${program}.help CODE 0 COMMAND ${${program}} --help)
+endforeach()
+scree_app_test(sphprep.bad_option CODE 1 MATCH "not expected: --no-such-option"
+               COMMAND ${sphprep} ${inputs}/tiny.yaml --no-such-option)
+scree_app_test(sphprep.no_case CODE 1 MATCH "case is required" COMMAND ${sphprep})
+scree_app_test(sphrun.bad_option CODE 1 MATCH "not expected: --no-such-option"
+               COMMAND ${sphrun} --no-such-option)
+scree_app_test(sphpost.bad_option CODE 1 MATCH "not expected: --no-such-option"
+               COMMAND ${sphpost} --no-such-option)
+
+# sphprep: the case file.
+scree_app_test(sphprep.valid_tiny_case CODE 0
+               COMMAND ${sphprep} ${inputs}/tiny.yaml -o ${work}/tiny -q)
+scree_app_test(sphprep.empty_yaml CODE 2
+               MATCH "empty\\.yaml: the case file is empty" "see cases/\\*/case\\.yaml"
+               COMMAND ${sphprep} ${inputs}/empty.yaml -o ${work}/empty)
+scree_app_test(sphprep.malformed_yaml CODE 2
+               MATCH "bad_indent\\.yaml:6: malformed YAML" "check the indentation"
+               COMMAND ${sphprep} ${inputs}/bad_indent.yaml -o ${work}/bad_indent)
+scree_app_test(sphprep.negative_density CODE 2
+               MATCH "case\\.yaml \\(--set material\\.rho=-1\\): key 'material\\.rho'"
+                     "out of range: it must be greater than 0 kg/m\\^3"
+               COMMAND ${sphprep} ${case_file} ${coarse} --set material.rho=-1 -o ${work}/rho)
+scree_app_test(sphprep.phi_95_deg CODE 2
+               MATCH "key 'material\\.phi': value 95 deg is out of range"
+                     "between 0 deg and 89 deg"
+               COMMAND ${sphprep} ${case_file} ${coarse} "--set" "material.phi=95 deg"
+                       -o ${work}/phi)
+scree_app_test(sphprep.end_before_start CODE 2
+               MATCH "key 'time\\.end': the end time 0\\.5 s must come after the start time 1 s"
+                     "raise time\\.end or lower time\\.start"
+               COMMAND ${sphprep} ${case_file} ${coarse} --set time.start=1 --set time.end=0.5
+                       -o ${work}/time)
+scree_app_test(sphprep.unknown_key CODE 2
+               MATCH "key 'material\\.colour': unknown key" "remove it"
+               COMMAND ${sphprep} ${case_file} ${coarse} --set material.colour=red
+                       -o ${work}/unknown)
+scree_app_test(sphprep.unknown_key_in_file CODE 2
+               MATCH "unknown_key\\.yaml:8: key 'material\\.colour': unknown key" "remove it"
+               COMMAND ${sphprep} ${inputs}/unknown_key.yaml -o ${work}/unknown_file)
+scree_app_test(sphprep.missing_required_key CODE 2
+               MATCH "missing_E\\.yaml:[0-9]+: key 'material\\.E': required value is missing"
+                     "e\\.g\\. 'E: 1 Pa'"
+               COMMAND ${sphprep} ${inputs}/missing_E.yaml -o ${work}/missing)
+scree_app_test(sphprep.misspelt_key CODE 2
+               MATCH "key 'material\\.rho': required value is missing"
+                     "this section has 'rhoo' \\(line 6\\): is it misspelt 'rho'\\?"
+               COMMAND ${sphprep} ${inputs}/misspelt_rho.yaml -o ${work}/misspelt)
+scree_app_test(sphprep.missing_unit CODE 2
+               MATCH "no_unit\\.yaml:7: key 'material\\.E': '5e6' needs a unit of"
+                     "e\\.g\\. '5e6 Pa'"
+               COMMAND ${sphprep} ${inputs}/no_unit.yaml -o ${work}/no_unit)
+# A bare number from --set is SI (angles in degrees), even in a units: explicit case.
+scree_app_test(sphprep.set_bare_number_is_si CODE 0
+               COMMAND ${sphprep} ${case_file} ${coarse} --set material.phi=32 -o ${work}/bare -q)
+scree_app_test(sphprep.wrong_unit CODE 2
+               MATCH "key 'material\\.E': '5 m' has unit of m but"
+               COMMAND ${sphprep} ${case_file} ${coarse} "--set" "material.E=5 m" -o ${work}/unit)
+scree_app_test(sphprep.non_scalar_key CODE 2
+               MATCH "list_key\\.yaml:4: a key must be a plain name"
+               COMMAND ${sphprep} ${inputs}/list_key.yaml -o ${work}/list_key)
+scree_app_test(sphprep.set_inside_a_value CODE 2
+               MATCH "key 'material\\.rho\\.x': --set cannot go inside 'material\\.rho'"
+               COMMAND ${sphprep} ${case_file} ${coarse} --set material.rho.x=1 -o ${work}/inside)
+scree_app_test(sphprep.set_without_value CODE 2
+               MATCH "--set expects KEY=VALUE"
+               COMMAND ${sphprep} ${case_file} ${coarse} --set dp -o ${work}/noval)
+scree_app_test(sphprep.zero_gravity_lithostatic CODE 2
+               MATCH "key 'gravity': is zero, but pressure model 'lithostatic'" "model: elastic"
+               COMMAND ${sphprep} ${case_file} ${coarse} "--set" "gravity=0 0 0"
+                       -o ${work}/gravity)
+scree_app_test(sphprep.case_is_a_folder CODE 2
+               MATCH "is a folder, not a case file"
+               COMMAND ${sphprep} ${inputs} -o ${work}/folder)
+scree_app_test(sphprep.no_such_case CODE 2
+               MATCH "no_such\\.yaml: cannot open the case file"
+               COMMAND ${sphprep} ${inputs}/no_such.yaml -o ${work}/nosuch)
+
+# sphrun: the scene file.
+scree_app_test(sphrun.other_format_version CODE 2 FIXTURE
+               MATCH "other_version/scene\\.h5: file format version 99, but this Scree reads version 1"
+                     "re-run sphprep"
+               COMMAND ${sphrun} ${fixtures}/other_version/scene.h5 -o ${work}/other_version -q)
+scree_app_test(sphrun.frame_instead_of_scene CODE 2 FIXTURE
+               MATCH "frame_00001\\.h5: this is a frame file, not a scene file"
+               COMMAND ${sphrun} ${fixtures}/frames/frame_00001.h5 -o ${work}/frame_scene -q)
+scree_app_test(sphrun.not_hdf5 CODE 2
+               MATCH "tiny\\.yaml: not an HDF5 file or truncated" "re-create it"
+               COMMAND ${sphrun} ${inputs}/tiny.yaml -o ${work}/not_hdf5 -q)
+scree_app_test(sphrun.no_such_scene CODE 3
+               MATCH "no_such\\.h5: no such file; check the path"
+               COMMAND ${sphrun} ${work}/no_such.h5 -o ${work}/no_scene -q)
+scree_app_test(sphrun.resume_without_checkpoint CODE 3 FIXTURE
+               MATCH "checkpoint\\.h5: no checkpoint to resume from \\(run without --resume\\)"
+               COMMAND ${sphrun} ${fixtures}/scene/scene.h5 -o ${work}/no_checkpoint --resume -q)
+
+# sphpost: the frames folder.
+scree_app_test(sphpost.truncated_frame CODE 2 FIXTURE
+               MATCH "truncated_frames/frame_00001\\.h5: not an HDF5 file or truncated"
+                     "re-create it"
+               COMMAND ${sphpost} ${fixtures}/truncated_frames -o ${work}/truncated --no-plots)
+scree_app_test(sphpost.no_frames CODE 2 FIXTURE
+               MATCH "scene: the folder holds no frame files" "run sphrun first"
+               COMMAND ${sphpost} ${fixtures}/scene -o ${work}/no_frames --no-plots)
+scree_app_test(sphpost.valid_frames CODE 0 FIXTURE
+               COMMAND ${sphpost} ${fixtures}/frames -o ${work}/post --no-plots --quiet)
