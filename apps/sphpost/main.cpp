@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({std::string(scree::post::kColumnCollapseScene)}))
       ->capture_default_str();
   app.add_flag("--no-plots", no_plots, "write CSV and JSON only, do not run the plot script");
-  app.add_flag("--quiet", quiet, "print warnings and errors only");
+  app.add_flag("-q,--quiet", quiet, "print warnings and errors only");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
