@@ -13,7 +13,7 @@ column_collapse_run() {
   scripts/install-deps
   echo "== build (preset release, build/bin)"
   cmake --preset release >/dev/null
-  cmake --build --preset release -j"$(nproc)" -- sphprep sphrun sphpost
+  cmake --build --preset release -j"$(nproc)" --target sphprep sphrun sphpost
 
   local bin=$root/build/bin case_file=$root/cases/column_collapse_a0.9/case.yaml
   mkdir -p "$work"
@@ -24,7 +24,7 @@ column_collapse_run() {
   t0=$(date +%s.%N)
   "$bin/sphprep" "$case_file" --set dp="$dp" -o "$work"
   "$bin/sphrun" "$work/scene.h5" -o "$work/frames" --progress-seconds 10
-  "$bin/sphpost" "$work/frames" -o "$work/report"
+  "$bin/sphpost" "$work/frames" -o "$work/report" -q  # warnings only: the table follows
   t1=$(date +%s.%N)
 
   /usr/bin/python3 - "$work/report/report.json" "$t0" "$t1" "$(nproc)" <<'PY'
