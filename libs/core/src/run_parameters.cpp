@@ -52,6 +52,8 @@ RunParameters parseRunParameters(const ConfigNode& root) {
   }
   if (auto b = root.optionalChild("boundary"))
     p.boundary_model = b->choice("model", {"pressure_only", "no_slip"}, p.boundary_model);
+  if (auto d = root.optionalChild("density"))
+    p.density_model = d->choice("model", {"summation", "continuity"}, p.density_model);
   const ConfigNode t = root.child("time");
   p.integrator = t.choice("integrator", {"predictor_corrector"}, p.integrator);
   p.cfl = t.number("cfl", p.cfl, Bounds{0.0, 1.0, true});
@@ -126,6 +128,7 @@ std::string toJson(const RunParameters& p) {
       {"viscosity_epsilon", p.viscosity_epsilon},
       {"artificial_stress", p.artificial_stress},
       {"boundary_model", p.boundary_model},
+      {"density_model", p.density_model},
       {"integrator", p.integrator},
       {"cfl", p.cfl},
       {"force_cfl", p.force_cfl},
@@ -171,6 +174,7 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
     p.viscosity_epsilon = j.at("viscosity_epsilon");
     p.artificial_stress = j.at("artificial_stress");
     p.boundary_model = j.at("boundary_model");
+    p.density_model = j.value("density_model", std::string("continuity"));
     p.integrator = j.at("integrator");
     p.cfl = j.at("cfl");
     p.force_cfl = j.at("force_cfl");

@@ -38,6 +38,10 @@ Solver::Solver(const RunParameters& params, ParticleSet& particles)
   sound_speed_ = params_.soundSpeed();
   shear_modulus_ = params_.material.shearModulus();
   time_ = params_.start_time;
+  if (params_.density_model != "summation" && params_.density_model != "continuity")
+    throw Error("unknown density model '" + params_.density_model +
+                "'; valid names are: summation, continuity");
+  summation_ = params_.density_model == "summation";
   const std::size_t n = particles_.size();
   for (auto* v : {&hx_, &hy_, &hz_, &hvx_, &hvy_, &hvz_, &hrho_}) v->resize(n);
   for (auto& v : hs_) v.resize(n);
@@ -110,8 +114,31 @@ void Solver::prepareStress(const State& s) {
   }
 }
 
+// Summation density (Monaghan 1992 eq. 2.7): rho_i = sum_j m_j W_ij, the particle itself
+// included. Over sand and walls alike, so a wall holds its sand up by the packing alone.
+// At a free surface the sum falls short of rho0; the pressure there is cut to the cone's apex
+// (zero for cohesionless sand), which is the free-surface condition such a soil needs.
+template <class Kernel>
+void Solver::sumDensity(const Kernel& kernel, const State& s) {
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  const double* mass = particles_.f64(field::kMass).data();
+  const double r2max = support_ * support_;
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
+    double rho = 0;
+    grid_.forEachCandidate(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+      const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 < r2max) rho += mass[j] * kernel.value(std::sqrt(r2));
+    });
+    s.rho[i] = rho;
+  }
+}
+
 template <class Kernel>
 void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
+  if (summation_) sumDensity(kernel, s);
   prepareStress(s);
   const auto n = static_cast<std::int64_t>(particles_.size());
   const double* mass = particles_.f64(field::kMass).data();
@@ -193,6 +220,13 @@ void Solver::evaluate(const State& s, Derivatives& d) {
     evaluate(CubicSpline(h_), s, d);
 }
 
+void Solver::sumDensity(const State& s) {
+  if (params_.kernel == "wendland_c2")
+    sumDensity(WendlandC2(h_), s);
+  else
+    sumDensity(CubicSpline(h_), s);
+}
+
 double Solver::stableTimeStep(const State& s, const Derivatives& d) {
   const auto n = static_cast<std::int64_t>(particles_.size());
   double vmax2 = 0, amax2 = 0, ke = 0;
@@ -226,7 +260,7 @@ double Solver::applyReturnMap(double rho, Sym6& dev) const {
   const double rho0 = params_.material.density, K = params_.bulk_modulus;
   const double p = K * (rho / rho0 - 1.0);
   const double effective = returnMap(yield_, p, dev);
-  return effective > p ? rho0 * (1.0 + effective / K) : rho;
+  return (!summation_ && effective > p) ? rho0 * (1.0 + effective / K) : rho;
 }
 
 void Solver::step() {
@@ -309,6 +343,13 @@ void Solver::step() {
   phases_.guards += now() - t5;
 }
 
+// Summed density falls short of rho0 at every free surface by design, so there only an
+// excess is implausible; integrated density must stay in the band both ways.
+bool Solver::densityPlausible(double ratio) const {
+  const double band = params_.density_band;
+  return summation_ ? ratio <= 1.0 + band : std::abs(ratio - 1.0) <= band;
+}
+
 void Solver::checkGuards() const {
   const auto n = static_cast<std::int64_t>(particles_.size());
   const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
@@ -330,7 +371,7 @@ void Solver::checkGuards() const {
     const bool finite = std::isfinite(sum);
     const bool inside = x[i] >= lo[0] && x[i] <= hi[0] && y[i] >= lo[1] && y[i] <= hi[1] &&
                         z[i] >= lo[2] && z[i] <= hi[2];
-    const bool dense = std::abs(rho[i] / rho0 - 1.0) <= params_.density_band;
+    const bool dense = densityPlausible(rho[i] / rho0);
     if (!finite || !inside || !dense) bad = std::min(bad, i);
   }
   if (bad == n) return;
@@ -343,7 +384,7 @@ void Solver::checkGuards() const {
     throw GuardError(GuardKind::kNotFinite, step_, time_, ids[i], p,
                      "NaN or inf in position, velocity, density or stress: the time step may be "
                      "too large (lower time.cfl) or the material too stiff for dp");
-  if (!(std::abs(rho[i] / rho0 - 1.0) <= params_.density_band))
+  if (!densityPlausible(rho[i] / rho0))
     throw GuardError(GuardKind::kDensityRunaway, step_, time_, ids[i], p,
                      "density " + std::to_string(rho[i]) + " kg/m^3 is outside rho0 (1 +- " +
                          std::to_string(params_.density_band) +
@@ -354,6 +395,11 @@ void Solver::checkGuards() const {
 }
 
 void Solver::updateDerivedFields() {
+  // Frames show the density of the positions they hold.
+  if (summation_) {
+    if (!grid_.built()) sortParticles();  // idempotent: the first step's sort keeps this order
+    sumDensity(currentState());
+  }
   const auto rho = particles_.f64(field::kDensity);
   auto p = particles_.f64(field::kPressure);
   const auto kind = particles_.i32(field::kKind);

@@ -58,6 +58,13 @@ struct RunParameters {
   //                  (after SPHinXsys and Chrono CRM).
   std::string boundary_model = "no_slip";
 
+  // Where each particle's density comes from (SPEC section 6):
+  //   summation   rho_i = sum_j m_j W_ij over sand and walls, from the positions, every
+  //               force evaluation: the density always reflects the packing, so tension
+  //               cut-offs and shear rearrangements leave no drift (the default);
+  //   continuity  d rho/dt = sum_j m_j v_ij . grad W, integrated in time (the seed's).
+  std::string density_model = "summation";
+
   std::string integrator = "predictor_corrector";
   double cfl = 0.2;           // C in dt = C h / (c + |v|max)
   double force_cfl = 0.25;    // C in dt = C sqrt(h / |a|max)

@@ -45,6 +45,7 @@ class CellGrid {
     }
   }
 
+  bool built() const { return !cell_start_.empty(); }
   std::size_t cellCount() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
   std::size_t bytesPerParticle() const;
 

@@ -68,6 +68,10 @@ class Solver {
   template <class Kernel>
   void evaluate(const Kernel& kernel, const State& s, Derivatives& d);
   void evaluate(const State& s, Derivatives& d);  // dispatches on the kernel name
+  template <class Kernel>
+  void sumDensity(const Kernel& kernel, const State& s);
+  void sumDensity(const State& s);
+  bool densityPlausible(double rho_over_rho0) const;
   void prepareStress(const State& s);             // sigma/rho^2 per particle
   double stableTimeStep(const State& s, const Derivatives& d);
   double applyReturnMap(double rho, Sym6& dev) const;  // returns the density after it
@@ -84,6 +88,7 @@ class Solver {
   std::array<std::vector<double>, 6> hs_;
   Derivatives d0_, d1_;
   std::array<std::vector<double>, 6> stress_over_rho2_;
+  bool summation_ = true;  // density_model == "summation"
   double time_ = 0;
   long step_ = 0;
   StepStats stats_;
