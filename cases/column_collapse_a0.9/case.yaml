@@ -17,6 +17,12 @@ pressure:
   model: lithostatic     # K = factor * rho0 * g * H_max (the seed's choice)
   factor: 50
 
+density:
+  model: summation       # rho = sum m W from the positions (the default); `continuity` is the seed's
+
+boundary:
+  model: no_slip         # the floor carries the sand's shear stress (stress mirror, no slip)
+
 kernel:
   name: cubic_spline
   h_over_dp: 1.2

@@ -84,6 +84,8 @@ void Solver::sortParticles() {
   particles_.permute(grid_.sortedOrder());
   auto k = particles_.i32(field::kKind);
   std::copy(k.begin(), k.end(), kind_.begin());
+  // Wall particles with no sand within a cell take no part in the step: nothing reads them.
+  grid_.markCellsNear([&](std::uint32_t j) { return kind_[j] == kSand; }, cells_near_sand_);
 }
 
 // sigma/rho^2 of each particle with sigma = -P I + S (sand, S already on the yield surface)
@@ -125,6 +127,8 @@ void Solver::sumDensity(const Kernel& kernel, const State& s) {
   const double r2max = support_ * support_;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
+    if (kind_[i] != kSand && !cells_near_sand_[grid_.cellOf(static_cast<std::uint32_t>(i))])
+      continue;
     const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
     double rho = 0;
     grid_.forEachCandidate(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
@@ -192,8 +196,10 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
       d.ax[i] = sum.ax + gx0;
       d.ay[i] = sum.ay + gy0;
       d.az[i] = sum.az + gz0;
-    } else {
-      // Dynamic boundary particle: only its density evolves (Crespo et al. 2007).
+    } else if (!summation_ &&
+               cells_near_sand_[grid_.cellOf(static_cast<std::uint32_t>(i))]) {
+      // Dynamic boundary particle: only its density evolves (Crespo et al. 2007); with
+      // summation density nothing of it evolves at all.
       grid_.forEachCandidate(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
         if (kind_[j] != kSand) return;
         const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
@@ -204,6 +210,9 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
         sum.continuity(mass[j], vxi - s.vx[j], vyi - s.vy[j], vzi - s.vz[j], F * dx, F * dy,
                        F * dz);
       });
+      for (int c = 0; c < 6; ++c) d.ds[c][i] = 0.0;
+      d.ax[i] = d.ay[i] = d.az[i] = 0.0;
+    } else {
       for (int c = 0; c < 6; ++c) d.ds[c][i] = 0.0;
       d.ax[i] = d.ay[i] = d.az[i] = 0.0;
     }

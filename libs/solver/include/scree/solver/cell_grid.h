@@ -3,6 +3,7 @@
 // Cell-linked list with particles sorted by cell. Cells have the side of the kernel support
 // and are numbered with x fastest, so the three cells (ix-1..ix+1, iy, iz) hold one
 // contiguous range of sorted particles: a neighbour query scans 9 contiguous ranges.
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -46,6 +47,29 @@ class CellGrid {
   }
 
   bool built() const { return !cell_start_.empty(); }
+  std::uint32_t cellOf(std::uint32_t k) const { return sorted_cell_[k]; }
+  // near[c] = 1 for every cell c within one cell (27-cell block) of a sorted particle k with
+  // flagged(k): the cells whose particles can have a flagged particle inside their support.
+  template <class Pred>
+  void markCellsNear(Pred&& flagged, std::vector<std::uint8_t>& near) const {
+    near.assign(cellCount(), 0);
+    const auto n = static_cast<std::uint32_t>(sorted_cell_.size());
+    std::uint32_t last = ~0u;
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t c = sorted_cell_[k];
+      if (c == last || !flagged(k)) continue;
+      last = c;
+      const int ix = static_cast<int>(c % nx_), iy = static_cast<int>((c / nx_) % ny_),
+                iz = static_cast<int>(c / (nx_ * ny_));
+      for (int jz = std::max(iz - 1, 0); jz <= std::min(iz + 1, static_cast<int>(nz_) - 1); ++jz)
+        for (int jy = std::max(iy - 1, 0); jy <= std::min(iy + 1, static_cast<int>(ny_) - 1);
+             ++jy)
+          for (int jx = std::max(ix - 1, 0); jx <= std::min(ix + 1, static_cast<int>(nx_) - 1);
+               ++jx)
+            near[static_cast<std::uint32_t>(jx) +
+                 nx_ * (static_cast<std::uint32_t>(jy) + ny_ * static_cast<std::uint32_t>(jz))] = 1;
+    }
+  }
   std::size_t cellCount() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
   std::size_t bytesPerParticle() const;
 

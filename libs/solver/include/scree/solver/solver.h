@@ -83,6 +83,7 @@ class Solver {
   CellGrid grid_;
   std::vector<std::uint32_t> order_;
   std::vector<std::int32_t> kind_;  // cached after each sort
+  std::vector<std::uint8_t> cells_near_sand_;  // per cell, after each sort
   // Scratch, sized once: half-step state, two sets of derivatives, sigma/rho^2 per particle.
   std::vector<double> hx_, hy_, hz_, hvx_, hvy_, hvz_, hrho_;
   std::array<std::vector<double>, 6> hs_;
