@@ -141,3 +141,9 @@ scree_app_test(sphpost.no_frames CODE 2 FIXTURE
                COMMAND ${sphpost} ${fixtures}/scene -o ${work}/no_frames --no-plots)
 scree_app_test(sphpost.valid_frames CODE 0 FIXTURE
                COMMAND ${sphpost} ${fixtures}/frames -o ${work}/post --no-plots --quiet)
+
+# SIGKILL mid-run, --resume, and the result must be bit-identical (issue 5).
+add_test(NAME apps.sphrun.kill_and_resume_bit_identical
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE_DIR:sphrun>
+                 ${case_file} ${work}/kill_resume)
+set_tests_properties(apps.sphrun.kill_and_resume_bit_identical PROPERTIES LABELS unit TIMEOUT 300)

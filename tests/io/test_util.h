@@ -89,13 +89,18 @@ inline ParticleSet sampleParticles(std::size_t n) {
   return s;
 }
 
-// Same fields (spec by spec) and same bits in every value.
+// Same fields (spec by spec, matched by name: files store them in name order) and same bits
+// in every value.
 inline void expectIdentical(const ParticleSet& a, const ParticleSet& b) {
   ASSERT_EQ(a.size(), b.size());
   ASSERT_EQ(a.fields().size(), b.fields().size());
   for (std::size_t k = 0; k < a.fields().size(); ++k) {
     const FieldSpec& fa = a.fields()[k];
-    const FieldSpec& fb = b.fields()[k];
+    const FieldSpec* found = nullptr;
+    for (const FieldSpec& f : b.fields())
+      if (f.name == fa.name) found = &f;
+    ASSERT_NE(found, nullptr) << "field " << fa.name << " missing";
+    const FieldSpec& fb = *found;
     EXPECT_EQ(fa.name, fb.name);
     EXPECT_EQ(fa.type, fb.type) << fa.name;
     EXPECT_EQ(fa.components, fb.components) << fa.name;

@@ -160,6 +160,11 @@ std::vector<FieldData> selectFields(const ParticleSet& set, Keep keep) {
       f.i32 = interleave<std::int32_t>(set, s);
     out.push_back(std::move(f));
   }
+  // Files list fields by name, not in the order a run happened to add them, so a frame written
+  // after --resume (whose particle set was rebuilt from a checkpoint) matches the same frame
+  // of an uninterrupted run byte for byte.
+  std::sort(out.begin(), out.end(),
+            [](const FieldData& a, const FieldData& b) { return a.spec.name < b.spec.name; });
   return out;
 }
 
