@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: Apache-2.0
+// The cell-list neighbour search against brute force (STYLE.md lesson 11, after SWIFT): every
+// pair closer than the support must be among the candidates, each candidate list must hold
+// every particle at most once, and the sort must be a stable permutation.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "scree/solver/cell_grid.h"
+
+namespace scree::solver {
+namespace {
+
+struct Points {
+  std::vector<double> x, y, z;
+  void add(double a, double b, double c) {
+    x.push_back(a);
+    y.push_back(b);
+    z.push_back(c);
+  }
+  std::size_t size() const { return x.size(); }
+};
+
+// Uniform double in [0, 1) from two mt19937 draws with explicit integer arithmetic (the
+// genrand_res53 recipe), so the points are the same on every standard library; the
+// std::uniform_real_distribution algorithm is not specified by the standard.
+double uniform(std::mt19937& g) {
+  const auto a = static_cast<std::uint32_t>(g() >> 5), b = static_cast<std::uint32_t>(g() >> 6);
+  return (a * 67108864.0 + b) * (1.0 / 9007199254740992.0);
+}
+
+// Checks the grid against brute force for pairs with r < support; cell_size >= support.
+// Returns the number of pairs checked so a test can assert it was not vacuous.
+std::size_t checkAgainstBruteForce(const Points& p, double support, double cell_size) {
+  CellGrid grid;
+  grid.build(p.x, p.y, p.z, cell_size);
+  const auto order = grid.sortedOrder();
+  const std::size_t n = p.size();
+  EXPECT_EQ(order.size(), n);
+  // sortedOrder is a permutation; rank[i] is the sorted position of input particle i.
+  std::vector<std::uint32_t> rank(n, UINT32_MAX);
+  for (std::size_t k = 0; k < n; ++k) {
+    EXPECT_LT(order[k], n);
+    EXPECT_EQ(rank[order[k]], UINT32_MAX) << "input " << order[k] << " appears twice";
+    rank[order[k]] = static_cast<std::uint32_t>(k);
+  }
+  // Candidate sets in sorted indices, with a duplicate check.
+  std::vector<std::vector<std::uint32_t>> cand(n);
+  for (std::uint32_t k = 0; k < n; ++k) {
+    grid.forEachCandidate(k, [&](std::uint32_t j) { cand[k].push_back(j); });
+    auto c = cand[k];
+    std::sort(c.begin(), c.end());
+    EXPECT_TRUE(std::adjacent_find(c.begin(), c.end()) == c.end())
+        << "sorted particle " << k << " lists a candidate twice";
+    EXPECT_TRUE(std::binary_search(c.begin(), c.end(), k)) << "self missing for " << k;
+    EXPECT_TRUE(c.empty() || c.back() < n);
+    cand[k] = std::move(c);
+  }
+  std::size_t pairs = 0, missing = 0;
+  const double s2 = support * support;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      // The same arithmetic as the solver's pair test (r^2 < support^2).
+      if (dx * dx + dy * dy + dz * dz >= s2) continue;
+      ++pairs;
+      if (!std::binary_search(cand[rank[i]].begin(), cand[rank[i]].end(), rank[j])) {
+        if (++missing <= 5)
+          ADD_FAILURE() << "pair (" << i << ", " << j
+                        << ") at r = " << std::sqrt(dx * dx + dy * dy + dz * dz)
+                        << " is not a candidate";
+      }
+    }
+  EXPECT_EQ(missing, 0u) << "of " << pairs << " pairs within the support";
+  return pairs;
+}
+
+TEST(CellGrid, FindsEveryPairOfRandomPoints) {
+  std::mt19937 g(20240611);
+  Points p;
+  for (int i = 0; i < 2000; ++i) {
+    const double a = uniform(g), b = uniform(g), c = uniform(g);
+    p.add(-0.3 + 0.7 * a, 0.1 + 0.5 * b, 2.0 + 0.4 * c);  // a box of 0.7 x 0.5 x 0.4 m
+  }
+  const double support = 0.06;
+  // About 2000 * (4/3 pi 0.06^3) / 0.14 = 13 neighbours each: a dense, non-vacuous check.
+  EXPECT_GT(checkAgainstBruteForce(p, support, support), 15000u);
+  // The solver's cells carry a skin (support * 1.025); larger cells must still work.
+  checkAgainstBruteForce(p, support, support * 1.025);
+}
+
+TEST(CellGrid, FindsEveryPairOnCellEdges) {
+  // Points exactly on multiples of the cell size from the grid origin (the lowest point), and
+  // one ulp either side, where truncation of (x - origin)/cell picks the neighbouring cell.
+  const double cell = 0.1;  // not representable: the multiples round both ways
+  Points p;
+  for (int i = 0; i <= 6; ++i)
+    for (int j = 0; j <= 3; ++j)
+      for (int k = 0; k <= 2; ++k) {
+        const double x = 1.0 + i * cell, y = -2.0 + j * cell, z = 0.5 + k * cell;
+        p.add(x, y, z);
+        p.add(std::nextafter(x, 0.0), y, std::nextafter(z, 10.0));
+        p.add(x + 0.5 * cell, std::nextafter(y, 10.0), z);
+        p.add(x, y + 0.999 * cell, z + 0.001 * cell);
+      }
+  // Support slightly above the lattice spacing so the lattice neighbours at r = cell are real
+  // pairs; the cells then use the solver's skin.
+  const double support = cell * (1.0 + 1e-9);
+  EXPECT_GT(checkAgainstBruteForce(p, support, support * 1.025), 1000u);
+  // Cells exactly the support: pairs up to the support must still be found.
+  const double support2 = cell;
+  EXPECT_GT(checkAgainstBruteForce(p, support2, support2), 500u);
+}
+
+TEST(CellGrid, FlatAndDegenerateSets) {
+  // All points in one plane (one cell layer in z), a single point, coincident points.
+  Points plane;
+  std::mt19937 g(7);
+  for (int i = 0; i < 500; ++i) plane.add(uniform(g), uniform(g), 0.25);
+  EXPECT_GT(checkAgainstBruteForce(plane, 0.05, 0.05), 500u);
+
+  Points one;
+  one.add(3.0, -1.0, 2.0);
+  checkAgainstBruteForce(one, 0.1, 0.1);
+
+  Points same;
+  for (int i = 0; i < 10; ++i) same.add(0.5, 0.5, 0.5);
+  EXPECT_EQ(checkAgainstBruteForce(same, 0.1, 0.1), 90u);  // every ordered pair, r = 0
+
+  Points none;
+  CellGrid grid;
+  grid.build(none.x, none.y, none.z, 0.1);
+  EXPECT_TRUE(grid.sortedOrder().empty());
+}
+
+TEST(CellGrid, SortIsStableAndDependsOnlyOnInput) {
+  // Two particles in one cell keep their input order; rebuilding gives the same order.
+  Points p;
+  p.add(0.05, 0.05, 0.05);  // cell 0
+  p.add(0.95, 0.05, 0.05);  // a later cell in x
+  p.add(0.01, 0.02, 0.03);  // cell 0 again, after the first
+  CellGrid grid;
+  grid.build(p.x, p.y, p.z, 0.1);
+  const std::vector<std::uint32_t> order(grid.sortedOrder().begin(), grid.sortedOrder().end());
+  EXPECT_EQ(order, (std::vector<std::uint32_t>{0, 2, 1}));
+  grid.build(p.x, p.y, p.z, 0.1);
+  EXPECT_TRUE(std::equal(order.begin(), order.end(), grid.sortedOrder().begin()));
+}
+
+}  // namespace
+}  // namespace scree::solver
