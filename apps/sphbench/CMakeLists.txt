@@ -1,0 +1,8 @@
+add_executable(sphbench main.cpp)
+target_link_libraries(sphbench PRIVATE scree::core scree::geometry scree::solver CLI11::CLI11
+                                       nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+                                       scree_warnings)
+# For `git describe` at run time and the default case file.
+target_compile_definitions(sphbench PRIVATE SCREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                            SCREE_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+                                            SCREE_NATIVE_BUILD=$<BOOL:${SCREE_NATIVE}>)

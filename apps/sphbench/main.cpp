@@ -1,0 +1,470 @@
+// SPDX-License-Identifier: Apache-2.0
+// sphbench: the performance figures of issue 6 on the 3-D column collapse (a = 0.9).
+//
+// The scene is the case file's (cases/column_collapse_a0.9/case.yaml, read through the normal
+// case-file path: CaseFile -> parseRunParameters -> buildScene -> resolveBulkModulus) with two
+// keys overridden: dp, chosen so that sand + floor particles come to about --particles, and
+// the floor's radius, cut to --floor-factor times the column's radius so that most particles
+// are sand. The solver then runs warm-up steps (the column starts to fall) and the timed steps;
+// nothing but Solver::step() runs inside the timed loop.
+#include <omp.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scree/core/config.h"
+#include "scree/core/error.h"
+#include "scree/core/log.h"
+#include "scree/core/run_parameters.h"
+#include "scree/core/units.h"
+#include "scree/geometry/scene_builder.h"
+#include "scree/solver/guards.h"
+#include "scree/solver/solver.h"
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+struct Options {
+  std::string case_path;
+  long particles = 100000;
+  int threads = 0;     // 0: OpenMP's default (all cores)
+  long steps = -1;     // -1: automatic (see --help)
+  long warmup = -1;    // -1: automatic
+  double floor_factor = 1.5;
+  std::string json_path;
+  bool sweep = false;
+  std::vector<long> sizes{10000, 30000, 100000, 300000, 1000000, 2000000};
+  std::vector<int> thread_list{1, 2};
+  bool quiet = false;
+};
+
+// Automatic step counts: a few hundred warm-up steps where that is affordable, so the column
+// is falling when the clock starts, and about 1e7 particle-steps timed; both depend on N only.
+long autoWarmup(long n) { return std::clamp<long>(std::lround(2e7 / static_cast<double>(n)), 5, 300); }
+long autoSteps(long n) { return std::clamp<long>(std::lround(1e7 / static_cast<double>(n)), 5, 200); }
+
+double now() {
+  using C = std::chrono::steady_clock;
+  return std::chrono::duration<double>(C::now().time_since_epoch()).count();
+}
+
+std::string trim(std::string s) {
+  const auto b = s.find_first_not_of(" \t\n");
+  const auto e = s.find_last_not_of(" \t\n");
+  return b == std::string::npos ? std::string{} : s.substr(b, e - b + 1);
+}
+
+// The first "key : value" line of /proc/cpuinfo with this key, or "".
+std::string cpuinfo(const std::string& key) {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto colon = line.find(':');
+    if (colon != std::string::npos && trim(line.substr(0, colon)) == key)
+      return trim(line.substr(colon + 1));
+  }
+  return {};
+}
+
+std::string firstLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return trim(line);
+}
+
+// kB from a line of /proc/self/status ("VmRSS:  1234 kB"), 0 if absent.
+double statusBytes(const std::string& key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(key + ":", 0) == 0) return 1024.0 * std::atof(line.c_str() + key.size() + 1);
+  return 0;
+}
+
+std::string gitDescribe() {
+  const std::string cmd =
+      "git -C '" SCREE_SOURCE_DIR "' describe --always --dirty --tags 2>/dev/null";
+  std::string out;
+  if (FILE* p = popen(cmd.c_str(), "r")) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+  }
+  return trim(out);
+}
+
+json machineInfo() {
+  json m;
+  m["nproc"] = sysconf(_SC_NPROCESSORS_ONLN);
+  m["cpu_model"] = cpuinfo("model name");
+  m["cpu_mhz"] = cpuinfo("cpu MHz");
+  m["cache_size"] = cpuinfo("cache size");
+  m["loadavg_at_start"] = firstLine("/proc/loadavg");
+  m["omp_max_threads_default"] = omp_get_max_threads();
+  m["compiler"] = __VERSION__;
+  m["build_type"] = SCREE_BUILD_TYPE;
+  m["solver_march_native"] = static_cast<bool>(SCREE_NATIVE_BUILD);
+  m["git_describe"] = gitDescribe();
+  return m;
+}
+
+std::string defaultCasePath() {
+  const std::string local = "cases/column_collapse_a0.9/case.yaml";
+  if (std::ifstream(local).good()) return local;
+  return std::string(SCREE_SOURCE_DIR) + "/" + local;
+}
+
+std::string lengthValue(double metres) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g m", metres);
+  return buf;
+}
+
+struct Scene {
+  scree::RunParameters params;
+  scree::geometry::BuiltScene built;
+  double floor_radius = 0;
+  double column_radius = 0;
+};
+
+// The case with dp and the floor's radius set, through the same path as sphprep.
+Scene buildAt(const std::string& case_path, double dp, double floor_factor) {
+  Scene s;
+  {
+    const auto probe = scree::CaseFile::load(case_path);
+    const auto fills = probe.root().list("fills");
+    if (fills.empty() || fills[0].string("shape") != "cylinder")
+      throw scree::Error("sphbench: the case's first fill must be the column (a cylinder)");
+    s.column_radius = fills[0].quantity("radius", scree::dim::kLength);
+  }
+  s.floor_radius = floor_factor * s.column_radius;
+  const auto file = scree::CaseFile::load(
+      case_path, {"dp=" + lengthValue(dp), "walls.0.radius=" + lengthValue(s.floor_radius)});
+  const auto root = file.root();
+  s.params = scree::parseRunParameters(root);
+  s.built = scree::geometry::buildScene(root, s.params);
+  file.requireAllUsed();
+  s.params.case_hash = file.hash();
+  s.params.case_text = file.text();
+  scree::resolveBulkModulus(s.params);
+  return s;
+}
+
+// dp such that sand + floor is about `target` particles: a few secant steps on
+// log N(log dp) from the sand-only estimate, keeping the closest count.
+Scene sceneFor(const std::string& case_path, long target, double floor_factor) {
+  const auto probe = scree::CaseFile::load(case_path);
+  const auto fill = probe.root().list("fills")[0];
+  const double r = fill.quantity("radius", scree::dim::kLength);
+  const double hgt = fill.quantity("height", scree::dim::kLength);
+  const double volume = 3.14159265358979323846 * r * r * hgt;
+  double dp = std::cbrt(volume / static_cast<double>(target));
+  std::optional<Scene> best;
+  double best_err = 1e300;
+  double prev_ldp = 0, prev_lerr = 0;
+  for (int it = 0; it < 8; ++it) {
+    Scene s = buildAt(case_path, dp, floor_factor);
+    const double n = static_cast<double>(s.built.particles.size());
+    const double lerr = std::log(n / static_cast<double>(target));
+    const double ldp = std::log(dp);
+    if (std::abs(lerr) < best_err) {
+      best_err = std::abs(lerr);
+      best = std::move(s);
+    }
+    if (best_err < 0.005) break;
+    // Slope d log N / d log dp: -3 for sand alone, secant once there are two points.
+    double slope = -3.0;
+    if (it > 0 && ldp != prev_ldp) slope = std::clamp((lerr - prev_lerr) / (ldp - prev_ldp), -3.5, -2.0);
+    prev_ldp = ldp;
+    prev_lerr = lerr;
+    dp = std::exp(ldp - lerr / slope);
+  }
+  return std::move(*best);
+}
+
+struct Counts {
+  std::size_t sand = 0, wall = 0;
+};
+Counts countKinds(const scree::ParticleSet& p) {
+  Counts c;
+  for (const auto k : p.i32(scree::field::kKind)) (k == scree::kSand ? c.sand : c.wall)++;
+  return c;
+}
+
+json runOne(const Options& opt, long target, int threads) {
+  if (threads > 0) omp_set_num_threads(threads);
+  const int used_threads = omp_get_max_threads();
+  const double rss0 = statusBytes("VmRSS");
+  const double t_setup0 = now();
+  Scene scene = sceneFor(opt.case_path, target, opt.floor_factor);
+  scree::ParticleSet& particles = scene.built.particles;
+  const Counts counts = countKinds(particles);
+  const auto n = particles.size();
+  const long warmup = opt.warmup >= 0 ? opt.warmup : autoWarmup(static_cast<long>(n));
+  const long steps = opt.steps > 0 ? opt.steps : autoSteps(static_cast<long>(n));
+  const double dp = scene.params.particle_spacing;
+  if (!opt.quiet)
+    std::fprintf(stderr,
+                 "sphbench: %zu particles (%zu sand, %zu wall), dp %.4g m, %d threads: %ld warm-up "
+                 "+ %ld timed steps\n",
+                 n, counts.sand, counts.wall, dp, used_threads, warmup, steps);
+
+  scree::solver::Solver solver(scene.params, particles);
+  const double t_setup1 = now();
+  for (long k = 0; k < warmup; ++k) solver.step();
+  const double t_warm = now();
+  const double sim_time_start = solver.time();
+  const double speed_start = solver.lastStats().max_speed;
+
+  // The timed loop: Solver::step() and two reads of its statistics, nothing else.
+  const scree::solver::PhaseSeconds p0 = solver.phaseSeconds();
+  std::uint64_t pairs = 0;
+  const double t0 = now();
+  for (long k = 0; k < steps; ++k) {
+    solver.step();
+    pairs += solver.lastStats().pairs;
+  }
+  const double t1 = now();
+  const scree::solver::PhaseSeconds p1 = solver.phaseSeconds();
+  const double rss1 = statusBytes("VmRSS");
+
+  const double wall = t1 - t0;
+  const double particle_steps = static_cast<double>(n) * static_cast<double>(steps);
+  // lastStats().pairs counts, for one force pass (the step's second), the ordered pairs
+  // (i sand, j != i sand or wall, |r_ij| < support): the pair terms the momentum loop
+  // evaluates. A step has two such passes (predictor-corrector).
+  const double pair_terms = 2.0 * static_cast<double>(pairs);
+  json r;
+  r["case"] = opt.case_path;
+  r["particles"] = n;
+  r["particles_target"] = target;
+  r["particles_sand"] = counts.sand;
+  r["particles_wall"] = counts.wall;
+  r["dp_m"] = dp;
+  r["h_m"] = scene.params.smoothingLength();
+  r["kernel"] = scene.params.kernel;
+  r["column_radius_m"] = scene.column_radius;
+  r["floor_radius_m"] = scene.floor_radius;
+  r["threads"] = used_threads;
+  r["warmup_steps"] = warmup;
+  r["steps"] = steps;
+  r["sim_time_at_timing_start_s"] = sim_time_start;
+  r["max_speed_at_timing_start_m_per_s"] = speed_start;
+  r["sim_time_at_end_s"] = solver.time();
+  r["last_dt_s"] = solver.lastStats().dt;
+  r["wall_seconds"] = wall;
+  r["setup_seconds"] = t_setup1 - t_setup0;
+  r["warmup_seconds"] = t_warm - t_setup1;
+  r["particle_steps_per_s"] = particle_steps / wall;
+  r["seconds_per_particle_step"] = wall / particle_steps;
+  r["core_seconds_per_particle_step"] = wall * used_threads / particle_steps;
+  r["pair_interactions_per_s"] = pair_terms / wall;
+  r["neighbours_per_particle"] =
+      static_cast<double>(pairs) / static_cast<double>(steps) / static_cast<double>(counts.sand);
+  r["neighbours_per_particle_counts"] = "sand particles; ordered pairs within the support, self excluded";
+  r["bytes_per_particle"] = solver.bytesPerParticle();
+  r["rss_growth_bytes_per_particle"] = (rss1 - rss0) / static_cast<double>(n);
+  r["peak_rss_bytes"] = statusBytes("VmHWM");
+  json ph;
+  ph["sort_search"] = p1.sort - p0.sort;
+  ph["forces"] = p1.forces - p0.forces;
+  ph["integrate"] = p1.integrate - p0.integrate;
+  ph["guards"] = p1.guards - p0.guards;
+  ph["other"] = wall - (p1.total() - p0.total());
+  r["phase_seconds"] = ph;
+  return r;
+}
+
+void printRun(const json& r) {
+  const auto& ph = r["phase_seconds"];
+  const double wall = r["wall_seconds"].get<double>();
+  auto pct = [&](const char* k) { return 100.0 * ph[k].get<double>() / wall; };
+  std::printf("particles               %ld (sand %ld, wall %ld), dp %.4g m, floor radius %.4g m\n",
+              r["particles"].get<long>(), r["particles_sand"].get<long>(),
+              r["particles_wall"].get<long>(), r["dp_m"].get<double>(),
+              r["floor_radius_m"].get<double>());
+  std::printf("threads                 %d\n", r["threads"].get<int>());
+  std::printf("steps                   %ld warm-up, %ld timed (t = %.4g .. %.4g s, max speed %.3g m/s at start)\n",
+              r["warmup_steps"].get<long>(), r["steps"].get<long>(),
+              r["sim_time_at_timing_start_s"].get<double>(), r["sim_time_at_end_s"].get<double>(),
+              r["max_speed_at_timing_start_m_per_s"].get<double>());
+  std::printf("wall time               %.3f s\n", wall);
+  std::printf("particle_steps_per_s    %.4g\n", r["particle_steps_per_s"].get<double>());
+  std::printf("cost per particle-step  %.4g us (%.4g core-us)\n",
+              1e6 * r["seconds_per_particle_step"].get<double>(),
+              1e6 * r["core_seconds_per_particle_step"].get<double>());
+  std::printf("pair_interactions_per_s %.4g\n", r["pair_interactions_per_s"].get<double>());
+  std::printf("neighbours_per_particle %.2f (sand)\n", r["neighbours_per_particle"].get<double>());
+  std::printf("bytes_per_particle      %ld (solver's account; RSS growth %.0f)\n",
+              r["bytes_per_particle"].get<long>(), r["rss_growth_bytes_per_particle"].get<double>());
+  std::printf("phases                  sort/search %.3f s (%.1f %%), forces %.3f s (%.1f %%), "
+              "integrate %.3f s (%.1f %%), guards %.3f s (%.1f %%), other %.3f s\n",
+              ph["sort_search"].get<double>(), pct("sort_search"), ph["forces"].get<double>(),
+              pct("forces"), ph["integrate"].get<double>(), pct("integrate"),
+              ph["guards"].get<double>(), pct("guards"), ph["other"].get<double>());
+}
+
+void writeJson(const std::string& path, const json& j) {
+  const std::string text = j.dump(2) + "\n";
+  if (path == "-") {
+    std::fputs(text.c_str(), stdout);
+    return;
+  }
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw scree::IoError(path, "cannot write the JSON file");
+}
+
+json sweep(const Options& opt) {
+  json runs = json::array();
+  std::printf("%10s %8s %8s %9s %3s %6s %11s %9s %11s %6s %6s %6s %6s\n", "particles", "sand",
+              "wall", "dp [m]", "T", "steps", "p-steps/s", "us/p-step", "pairs/s", "neigh",
+              "B/p", "frc %", "sort %");
+  std::fflush(stdout);
+  for (const long size : opt.sizes) {
+    for (const int t : opt.thread_list) {
+      json r = runOne(opt, size, t);
+      const double wall = r["wall_seconds"].get<double>();
+      std::printf("%10ld %8ld %8ld %9.4g %3d %6ld %11.4g %9.4g %11.4g %6.1f %6ld %6.1f %6.1f\n",
+                  r["particles"].get<long>(), r["particles_sand"].get<long>(),
+                  r["particles_wall"].get<long>(), r["dp_m"].get<double>(), r["threads"].get<int>(),
+                  r["steps"].get<long>(), r["particle_steps_per_s"].get<double>(),
+                  1e6 * r["seconds_per_particle_step"].get<double>(),
+                  r["pair_interactions_per_s"].get<double>(),
+                  r["neighbours_per_particle"].get<double>(), r["bytes_per_particle"].get<long>(),
+                  100.0 * r["phase_seconds"]["forces"].get<double>() / wall,
+                  100.0 * r["phase_seconds"]["sort_search"].get<double>() / wall);
+      std::fflush(stdout);
+      runs.push_back(std::move(r));
+    }
+  }
+  // Speed-up from the first to the last thread count, per size; flatness per thread count.
+  json speedups = json::array();
+  if (opt.thread_list.size() >= 2) {
+    const int t_lo = opt.thread_list.front(), t_hi = opt.thread_list.back();
+    for (const long size : opt.sizes) {
+      const json *a = nullptr, *b = nullptr;
+      for (const auto& r : runs)
+        if (r["particles_target"].get<long>() == size) {
+          if (r["threads"].get<int>() == t_lo) a = &r;
+          if (r["threads"].get<int>() == t_hi) b = &r;
+        }
+      if (a && b) {
+        const double s = (*b)["particle_steps_per_s"].get<double>() /
+                         (*a)["particle_steps_per_s"].get<double>();
+        speedups.push_back({{"particles", (*b)["particles"]}, {"threads_from", t_lo},
+                            {"threads_to", t_hi}, {"speedup", s}});
+        std::printf("speed-up %d -> %d threads at %ld particles: %.3f\n", t_lo, t_hi,
+                    (*b)["particles"].get<long>(), s);
+      }
+    }
+  }
+  json flatness = json::array();
+  for (const int t : opt.thread_list) {
+    double lo = 1e300, hi = 0;
+    for (const auto& r : runs)
+      if (r["threads"].get<int>() == t) {
+        const double c = r["seconds_per_particle_step"].get<double>();
+        lo = std::min(lo, c);
+        hi = std::max(hi, c);
+      }
+    if (hi > 0) {
+      flatness.push_back({{"threads", t}, {"min_seconds_per_particle_step", lo},
+                          {"max_seconds_per_particle_step", hi}, {"max_over_min", hi / lo}});
+      std::printf("cost per particle-step on %d threads: %.4g .. %.4g us (max/min %.3f)\n", t,
+                  1e6 * lo, 1e6 * hi, hi / lo);
+    }
+  }
+  json out;
+  out["runs"] = runs;
+  out["speedup"] = speedups;
+  out["flatness"] = flatness;
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "sphbench: performance figures of the solver on the 3-D column collapse (a = 0.9).\n"
+      "Builds cases/column_collapse_a0.9/case.yaml through the normal case-file path with dp\n"
+      "chosen so that the particle count (sand + floor wall particles) is about --particles\n"
+      "and the floor's radius cut to --floor-factor column radii, runs warm-up steps (the\n"
+      "column starts to fall), then the timed steps, and prints particle-steps per second\n"
+      "(whole predictor-corrector step, all particles), pair interactions per second,\n"
+      "neighbours per sand particle, bytes per particle, the phase split and the machine.\n"
+      "Automatic step counts (depend on N only): warm-up clamp(2e7/N, 5, 300),\n"
+      "timed clamp(1e7/N, 5, 200).\n"
+      "--sweep runs every --sizes at every --thread-list and reports cost per particle-step\n"
+      "and the speed-up.\n"
+      "\n"
+      "Exit codes: 0 done, 1 bad command line, 2 bad case file, 3 other failure,\n"
+      "4 a guard tripped during the run."};
+  Options opt;
+  opt.case_path = defaultCasePath();
+  app.add_option("-n,--particles", opt.particles, "about this many particles, sand + wall (default 100000)")
+      ->check(CLI::Range(1000L, 100000000L));
+  app.add_option("-t,--threads", opt.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(0, 1024));
+  app.add_option("-s,--steps", opt.steps, "timed steps (default: automatic)")->check(CLI::Range(1L, 1000000L));
+  app.add_option("--warmup", opt.warmup, "warm-up steps before timing (default: automatic)")
+      ->check(CLI::Range(0L, 1000000L));
+  app.add_option("--json", opt.json_path, "write the figures as JSON to FILE ('-' for stdout)");
+  app.add_option("--case", opt.case_path, "case file (default: the a = 0.9 column collapse)");
+  app.add_option("--floor-factor", opt.floor_factor, "floor radius in column radii (default 1.5)")
+      ->check(CLI::Range(1.0, 10.0));
+  app.add_flag("--sweep", opt.sweep, "run every --sizes at every --thread-list");
+  app.add_option("--sizes", opt.sizes, "particle counts for --sweep (default 10k 30k 100k 300k 1M 2M)")
+      ->delimiter(',');
+  app.add_option("--thread-list", opt.thread_list, "thread counts for --sweep (default 1,2)")
+      ->delimiter(',');
+  app.add_flag("-q,--quiet", opt.quiet, "no progress lines on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  scree::log::setQuiet(true);  // the scene builder's and solver's info lines
+
+  try {
+    json out;
+    out["benchmark"] = "sphbench column collapse a = 0.9";
+    out["machine"] = machineInfo();
+    if (opt.sweep) {
+      json s = sweep(opt);
+      for (auto& [k, v] : s.items()) out[k] = v;
+    } else {
+      json r = runOne(opt, opt.particles, opt.threads);
+      printRun(r);
+      for (auto& [k, v] : r.items()) out[k] = v;
+    }
+    const auto& m = out["machine"];
+    std::printf("machine                 %s, nproc %ld, load at start %s, git %s\n",
+                m["cpu_model"].get<std::string>().c_str(), m["nproc"].get<long>(),
+                m["loadavg_at_start"].get<std::string>().c_str(),
+                m["git_describe"].get<std::string>().c_str());
+    if (!opt.json_path.empty()) writeJson(opt.json_path, out);
+  } catch (const scree::solver::GuardError& e) {
+    std::fprintf(stderr, "sphbench: guard tripped: %s\n", e.what());
+    return 4;
+  } catch (const scree::InputError& e) {
+    std::fprintf(stderr, "sphbench: error: %s\n", e.what());
+    return 2;
+  } catch (const scree::Error& e) {
+    std::fprintf(stderr, "sphbench: error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}
