@@ -52,8 +52,11 @@ RunParameters parseRunParameters(const ConfigNode& root) {
   }
   if (auto b = root.optionalChild("boundary"))
     p.boundary_model = b->choice("model", {"pressure_only", "no_slip"}, p.boundary_model);
-  if (auto d = root.optionalChild("density"))
+  if (auto d = root.optionalChild("density")) {
     p.density_model = d->choice("model", {"summation", "continuity"}, p.density_model);
+    p.density_min_ratio = d->number("min_ratio", p.density_min_ratio, Bounds::closed(0.5, 1.0));
+    p.density_lift_on_tension = d->boolean("lift_on_tension", p.density_lift_on_tension);
+  }
   const ConfigNode t = root.child("time");
   p.integrator = t.choice("integrator", {"predictor_corrector"}, p.integrator);
   p.cfl = t.number("cfl", p.cfl, Bounds{0.0, 1.0, true});
@@ -129,6 +132,8 @@ std::string toJson(const RunParameters& p) {
       {"artificial_stress", p.artificial_stress},
       {"boundary_model", p.boundary_model},
       {"density_model", p.density_model},
+      {"density_min_ratio", p.density_min_ratio},
+      {"density_lift_on_tension", p.density_lift_on_tension},
       {"integrator", p.integrator},
       {"cfl", p.cfl},
       {"force_cfl", p.force_cfl},
@@ -175,6 +180,8 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
     p.artificial_stress = j.at("artificial_stress");
     p.boundary_model = j.at("boundary_model");
     p.density_model = j.value("density_model", std::string("continuity"));
+    p.density_min_ratio = j.value("density_min_ratio", 0.0);
+    p.density_lift_on_tension = j.value("density_lift_on_tension", true);
     p.integrator = j.at("integrator");
     p.cfl = j.at("cfl");
     p.force_cfl = j.at("force_cfl");

@@ -185,9 +185,9 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
           // v_wall = -v_i mirrored across the wall, so v_ij = 2 v_i (wall at rest).
           sum.velocityGradient(mj / rhoj, 2.0 * dvx, 2.0 * dvy, 2.0 * dvz, gx, gy, gz);
           for (int c = 0; c < 6; ++c) Aij[c] += Si[c];
-        } else {
-          sum.velocityGradient(mj / rhoj, dvx, dvy, dvz, gx, gy, gz);
         }
+        // pressure_only walls are free-slip: they take no part in the velocity gradient, else
+        // a sand particle sliding past resting wall particles would build shear stress.
         sum.momentum(mj, Aij, pi, gx, gy, gz);
       });
       const Sym6 dev{s.s[0][i], s.s[1][i], s.s[2][i], s.s[3][i], s.s[4][i], s.s[5][i]};
@@ -269,7 +269,13 @@ double Solver::applyReturnMap(double rho, Sym6& dev) const {
   const double rho0 = params_.material.density, K = params_.bulk_modulus;
   const double p = K * (rho / rho0 - 1.0);
   const double effective = returnMap(yield_, p, dev);
-  return (!summation_ && effective > p) ? rho0 * (1.0 + effective / K) : rho;
+  if (summation_) return rho;
+  // Integrated density: lift it to the apex density on a tension cut (lift_on_tension, the
+  // old behaviour), or else keep its memory down to the loosest packing rho0 * min_ratio, so
+  // that small fluctuations below rho0 are not clipped (the clipping ratchets a spurious
+  // pressure) while a grain thrown free need not be squeezed far to feel pressure again.
+  if (params_.density_lift_on_tension && effective > p) return rho0 * (1.0 + effective / K);
+  return std::max(rho, rho0 * params_.density_min_ratio);
 }
 
 void Solver::step() {

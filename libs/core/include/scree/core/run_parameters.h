@@ -64,6 +64,10 @@ struct RunParameters {
   //               cut-offs and shear rearrangements leave no drift (the default);
   //   continuity  d rho/dt = sum_j m_j v_ij . grad W, integrated in time (the seed's).
   std::string density_model = "summation";
+  // continuity only: the loosest density an integrated density keeps (as a ratio to rho0),
+  // and whether a tension cut lifts it straight back to the apex density instead.
+  double density_min_ratio = 0.98;
+  bool density_lift_on_tension = false;
 
   std::string integrator = "predictor_corrector";
   double cfl = 0.2;           // C in dt = C h / (c + |v|max)
