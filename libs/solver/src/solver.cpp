@@ -10,6 +10,7 @@
 #include "scree/core/error.h"
 #include "scree/solver/guards.h"
 #include "scree/solver/kernels.h"
+#include "neighbour_list_impl.h"
 #include "scree/solver/pair_physics.h"
 
 namespace scree::solver {
@@ -59,7 +60,8 @@ std::size_t Solver::bytesPerParticle() const {
     fields += static_cast<std::size_t>(f.components) * (f.type == FieldType::Float64 ? 8 : 4);
   const std::size_t scratch = (7 + 6) * 8 + 2 * 10 * 8 + 6 * 8 + 4 /*kind*/ + 4 /*order*/;
   const std::size_t permute_buffer = 8;
-  return fields + scratch + permute_buffer + grid_.bytesPerParticle();
+  const std::size_t n = std::max<std::size_t>(particles_.size(), 1);
+  return fields + scratch + permute_buffer + grid_.bytesPerParticle() + neighbours_.bytes() / n;
 }
 
 Solver::State Solver::currentState() {
@@ -86,6 +88,13 @@ void Solver::sortParticles() {
   std::copy(k.begin(), k.end(), kind_.begin());
   // Wall particles with no sand within a cell take no part in the step: nothing reads them.
   grid_.markCellsNear([&](std::uint32_t j) { return kind_[j] == kSand; }, cells_near_sand_);
+  // Sand always; walls only where sand may reach them (their density sums read sand).
+  neighbours_.build(grid_, particles_.f64(field::kPosition, 0).data(),
+                    particles_.f64(field::kPosition, 1).data(),
+                    particles_.f64(field::kPosition, 2).data(), cell_size_,
+                    [&](std::uint32_t p) {
+                      return kind_[p] == kSand || cells_near_sand_[grid_.cellOf(p)] != 0;
+                    });
 }
 
 // sigma/rho^2 of each particle with sigma = -P I + S (sand, S already on the yield surface)
@@ -131,7 +140,7 @@ void Solver::sumDensity(const Kernel& kernel, const State& s) {
       continue;
     const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
     double rho = 0;
-    grid_.forEachCandidate(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+    forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
       const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 < r2max) rho += mass[j] * kernel.value(std::sqrt(r2));
@@ -166,7 +175,7 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
       const double inv_rho2 = no_slip ? 1.0 / (rhoi * rhoi) : 0.0;
       const double Si[6] = {s.s[0][i] * inv_rho2, s.s[1][i] * inv_rho2, s.s[2][i] * inv_rho2,
                             s.s[3][i] * inv_rho2, s.s[4][i] * inv_rho2, s.s[5][i] * inv_rho2};
-      grid_.forEachCandidate(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+      forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
         const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= r2max || static_cast<std::int64_t>(j) == i) return;
@@ -200,7 +209,7 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
                cells_near_sand_[grid_.cellOf(static_cast<std::uint32_t>(i))]) {
       // Dynamic boundary particle: only its density evolves (Crespo et al. 2007); with
       // summation density nothing of it evolves at all.
-      grid_.forEachCandidate(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+      forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
         if (kind_[j] != kSand) return;
         const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;

@@ -47,6 +47,7 @@ class CellGrid {
   }
 
   bool built() const { return !cell_start_.empty(); }
+  std::size_t particleCount() const { return sorted_cell_.size(); }
   std::uint32_t cellOf(std::uint32_t k) const { return sorted_cell_[k]; }
   // near[c] = 1 for every cell c within one cell (27-cell block) of a sorted particle k with
   // flagged(k): the cells whose particles can have a flagged particle inside their support.

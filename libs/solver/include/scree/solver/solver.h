@@ -15,6 +15,7 @@
 #include "scree/core/run_parameters.h"
 #include "scree/solver/cell_grid.h"
 #include "scree/solver/materials.h"
+#include "scree/solver/neighbour_list.h"
 
 namespace scree::solver {
 
@@ -62,7 +63,11 @@ class Solver {
     std::vector<double> ax, ay, az, drho;
     std::array<std::vector<double>, 6> ds;
   };
-  void sortParticles();
+  void sortParticles();  // also rebuilds the neighbour lists
+  template <class F>
+  void forEachNeighbour(std::uint32_t k, F&& f) const {
+    for (const std::uint32_t j : neighbours_.of(k)) f(j);
+  }
   State currentState();
   State halfState();
   template <class Kernel>
@@ -81,6 +86,7 @@ class Solver {
   YieldSurface yield_;
   double h_, support_, cell_size_, sound_speed_, shear_modulus_;
   CellGrid grid_;
+  NeighbourList neighbours_;
   std::vector<std::uint32_t> order_;
   std::vector<std::int32_t> kind_;  // cached after each sort
   std::vector<std::uint8_t> cells_near_sand_;  // per cell, after each sort

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// Neighbour lists built once per step from the cell grid and reused by every pass of that step
+// (summed density, and the predictor's and corrector's force passes). A cell scan visits
+// about 27 (1.025 x 2h)^3 / dp^3 = 400 candidates for some 55 neighbours; listing the pairs
+// within the support plus the cell skin once costs one scan instead of three.
+//
+// The list radius is the cell size (support x (1 + skin)): the time step bound keeps every pair
+// from closing by more than the skin within a step, so no pair outside the list can come
+// inside the support before the next rebuild. The passes still test r < support exactly.
+// Entries keep the cell scan's order, so sums run in the same order as a direct scan and the
+// result does not depend on the thread count.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "scree/solver/cell_grid.h"
+
+namespace scree::solver {
+
+class NeighbourList {
+ public:
+  // Lists, for every particle k with wanted(k), the candidates j (k itself included) with
+  // |x_k - x_j| < radius. Others get an empty list.
+  template <class Wanted>
+  void build(const CellGrid& grid, const double* x, const double* y, const double* z,
+             double radius, Wanted&& wanted);
+
+  std::span<const std::uint32_t> of(std::uint32_t k) const {
+    return {entries_.data() + begin_[k], entries_.data() + begin_[k + 1]};
+  }
+  std::size_t entryCount() const { return entries_.size(); }
+  std::size_t bytes() const {
+    std::size_t b = (entries_.capacity() + begin_.capacity()) * sizeof(std::uint32_t);
+    for (const auto& t : per_thread_) b += t.capacity() * sizeof(std::uint32_t);
+    return b;
+  }
+
+ private:
+  std::vector<std::uint32_t> entries_;
+  std::vector<std::uint32_t> begin_;  // size n + 1
+  std::vector<std::uint32_t> count_;  // per particle, scratch
+  std::vector<std::vector<std::uint32_t>> per_thread_;
+};
+
+}  // namespace scree::solver
