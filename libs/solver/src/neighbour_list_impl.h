@@ -4,7 +4,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cstring>
 
 #include "scree/solver/neighbour_list.h"
 
@@ -15,44 +14,31 @@ void NeighbourList::build(const CellGrid& grid, const double* x, const double* y
                           const double* z, double radius, Wanted&& wanted) {
   const auto n = static_cast<std::int64_t>(grid.particleCount());
   const double r2max = radius * radius;
-  const int threads = omp_get_max_threads();
+  const int threads = std::min(omp_get_max_threads(), 255);
   per_thread_.resize(static_cast<std::size_t>(threads));
+  begin_.resize(static_cast<std::size_t>(n));
   count_.resize(static_cast<std::size_t>(n));
-  begin_.resize(static_cast<std::size_t>(n) + 1);
-  // Each thread lists a contiguous block of particles into its own buffer (static schedule);
-  // the buffers are then laid end to end in thread order, which is particle order.
+  owner_.resize(static_cast<std::size_t>(n));
 #pragma omp parallel num_threads(threads)
   {
-    auto& mine = per_thread_[static_cast<std::size_t>(omp_get_thread_num())];
+    const auto t = static_cast<std::uint8_t>(omp_get_thread_num());
+    auto& mine = per_thread_[t];
     mine.clear();
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < n; ++k) {
       const auto kk = static_cast<std::uint32_t>(k);
-      std::uint32_t c = 0;
+      const auto first = static_cast<std::uint32_t>(mine.size());
       if (wanted(kk)) {
         const double xk = x[k], yk = y[k], zk = z[k];
         grid.forEachCandidate(kk, [&](std::uint32_t j) {
           const double dx = xk - x[j], dy = yk - y[j], dz = zk - z[j];
-          if (dx * dx + dy * dy + dz * dz < r2max) {
-            mine.push_back(j);
-            ++c;
-          }
+          if (dx * dx + dy * dy + dz * dz < r2max) mine.push_back(j);
         });
       }
-      count_[static_cast<std::size_t>(k)] = c;
+      begin_[kk] = first;
+      count_[kk] = static_cast<std::uint32_t>(mine.size()) - first;
+      owner_[kk] = t;
     }
-  }
-  std::uint32_t at = 0;
-  for (std::int64_t k = 0; k < n; ++k) {
-    begin_[static_cast<std::size_t>(k)] = at;
-    at += count_[static_cast<std::size_t>(k)];
-  }
-  begin_[static_cast<std::size_t>(n)] = at;
-  entries_.resize(at);
-  std::size_t offset = 0;
-  for (const auto& t : per_thread_) {
-    if (!t.empty()) std::memcpy(entries_.data() + offset, t.data(), t.size() * sizeof(std::uint32_t));
-    offset += t.size();
   }
 }
 

@@ -27,20 +27,22 @@ class NeighbourList {
              double radius, Wanted&& wanted);
 
   std::span<const std::uint32_t> of(std::uint32_t k) const {
-    return {entries_.data() + begin_[k], entries_.data() + begin_[k + 1]};
+    return {per_thread_[owner_[k]].data() + begin_[k], count_[k]};
   }
-  std::size_t entryCount() const { return entries_.size(); }
   std::size_t bytes() const {
-    std::size_t b = (entries_.capacity() + begin_.capacity()) * sizeof(std::uint32_t);
+    std::size_t b = (begin_.capacity() + count_.capacity()) * sizeof(std::uint32_t) +
+                    owner_.capacity();
     for (const auto& t : per_thread_) b += t.capacity() * sizeof(std::uint32_t);
     return b;
   }
 
  private:
-  std::vector<std::uint32_t> entries_;
-  std::vector<std::uint32_t> begin_;  // size n + 1
-  std::vector<std::uint32_t> count_;  // per particle, scratch
+  // Each thread's block of particles keeps its entries in that thread's own buffer (no copy
+  // into one array, which would hold every entry twice).
   std::vector<std::vector<std::uint32_t>> per_thread_;
+  std::vector<std::uint32_t> begin_;  // offset of particle k's entries in its thread's buffer
+  std::vector<std::uint32_t> count_;
+  std::vector<std::uint8_t> owner_;   // the thread whose buffer holds particle k's entries
 };
 
 }  // namespace scree::solver
