@@ -38,9 +38,9 @@ using json = nlohmann::ordered_json;
 struct Options {
   std::string case_path;
   long particles = 100000;
-  int threads = 0;     // 0: OpenMP's default (all cores)
-  long steps = -1;     // -1: automatic (see --help)
-  long warmup = -1;    // -1: automatic
+  int threads = 0;   // 0: OpenMP's default (all cores)
+  long steps = -1;   // -1: automatic (see --help)
+  long warmup = -1;  // -1: automatic
   double floor_factor = 1.5;
   std::string json_path;
   bool sweep = false;
@@ -51,8 +51,12 @@ struct Options {
 
 // Automatic step counts: a few hundred warm-up steps where that is affordable, so the column
 // is falling when the clock starts, and about 1e7 particle-steps timed; both depend on N only.
-long autoWarmup(long n) { return std::clamp<long>(std::lround(2e7 / static_cast<double>(n)), 5, 300); }
-long autoSteps(long n) { return std::clamp<long>(std::lround(1e7 / static_cast<double>(n)), 5, 200); }
+long autoWarmup(long n) {
+  return std::clamp<long>(std::lround(2e7 / static_cast<double>(n)), 5, 300);
+}
+long autoSteps(long n) {
+  return std::clamp<long>(std::lround(1e7 / static_cast<double>(n)), 5, 200);
+}
 
 double now() {
   using C = std::chrono::steady_clock;
@@ -186,7 +190,8 @@ Scene sceneFor(const std::string& case_path, long target, double floor_factor) {
     if (best_err < 0.005) break;
     // Slope d log N / d log dp: -3 for sand alone, secant once there are two points.
     double slope = -3.0;
-    if (it > 0 && ldp != prev_ldp) slope = std::clamp((lerr - prev_lerr) / (ldp - prev_ldp), -3.5, -2.0);
+    if (it > 0 && ldp != prev_ldp)
+      slope = std::clamp((lerr - prev_lerr) / (ldp - prev_ldp), -3.5, -2.0);
     prev_ldp = ldp;
     prev_lerr = lerr;
     dp = std::exp(ldp - lerr / slope);
@@ -273,7 +278,8 @@ json runOne(const Options& opt, long target, int threads) {
   r["pair_interactions_per_s"] = pair_terms / wall;
   r["neighbours_per_particle"] =
       static_cast<double>(pairs) / static_cast<double>(steps) / static_cast<double>(counts.sand);
-  r["neighbours_per_particle_counts"] = "sand particles; ordered pairs within the support, self excluded";
+  r["neighbours_per_particle_counts"] =
+      "sand particles; ordered pairs within the support, self excluded";
   r["bytes_per_particle"] = solver.bytesPerParticle();
   r["rss_growth_bytes_per_particle"] = (rss1 - rss0) / static_cast<double>(n);
   r["peak_rss_bytes"] = statusBytes("VmHWM");
@@ -296,10 +302,12 @@ void printRun(const json& r) {
               r["particles_wall"].get<long>(), r["dp_m"].get<double>(),
               r["floor_radius_m"].get<double>());
   std::printf("threads                 %d\n", r["threads"].get<int>());
-  std::printf("steps                   %ld warm-up, %ld timed (t = %.4g .. %.4g s, max speed %.3g m/s at start)\n",
-              r["warmup_steps"].get<long>(), r["steps"].get<long>(),
-              r["sim_time_at_timing_start_s"].get<double>(), r["sim_time_at_end_s"].get<double>(),
-              r["max_speed_at_timing_start_m_per_s"].get<double>());
+  std::printf(
+      "steps                   %ld warm-up, %ld timed (t = %.4g .. %.4g s, max speed %.3g m/s at "
+      "start)\n",
+      r["warmup_steps"].get<long>(), r["steps"].get<long>(),
+      r["sim_time_at_timing_start_s"].get<double>(), r["sim_time_at_end_s"].get<double>(),
+      r["max_speed_at_timing_start_m_per_s"].get<double>());
   std::printf("wall time               %.3f s\n", wall);
   std::printf("particle_steps_per_s    %.4g\n", r["particle_steps_per_s"].get<double>());
   std::printf("cost per particle-step  %.4g us (%.4g core-us)\n",
@@ -308,12 +316,14 @@ void printRun(const json& r) {
   std::printf("pair_interactions_per_s %.4g\n", r["pair_interactions_per_s"].get<double>());
   std::printf("neighbours_per_particle %.2f (sand)\n", r["neighbours_per_particle"].get<double>());
   std::printf("bytes_per_particle      %ld (solver's account; RSS growth %.0f)\n",
-              r["bytes_per_particle"].get<long>(), r["rss_growth_bytes_per_particle"].get<double>());
-  std::printf("phases                  sort/search %.3f s (%.1f %%), forces %.3f s (%.1f %%), "
-              "integrate %.3f s (%.1f %%), guards %.3f s (%.1f %%), other %.3f s\n",
-              ph["sort_search"].get<double>(), pct("sort_search"), ph["forces"].get<double>(),
-              pct("forces"), ph["integrate"].get<double>(), pct("integrate"),
-              ph["guards"].get<double>(), pct("guards"), ph["other"].get<double>());
+              r["bytes_per_particle"].get<long>(),
+              r["rss_growth_bytes_per_particle"].get<double>());
+  std::printf(
+      "phases                  sort/search %.3f s (%.1f %%), forces %.3f s (%.1f %%), "
+      "integrate %.3f s (%.1f %%), guards %.3f s (%.1f %%), other %.3f s\n",
+      ph["sort_search"].get<double>(), pct("sort_search"), ph["forces"].get<double>(),
+      pct("forces"), ph["integrate"].get<double>(), pct("integrate"), ph["guards"].get<double>(),
+      pct("guards"), ph["other"].get<double>());
 }
 
 void writeJson(const std::string& path, const json& j) {
@@ -330,8 +340,8 @@ void writeJson(const std::string& path, const json& j) {
 json sweep(const Options& opt) {
   json runs = json::array();
   std::printf("%10s %8s %8s %9s %3s %6s %11s %9s %11s %6s %6s %6s %6s\n", "particles", "sand",
-              "wall", "dp [m]", "T", "steps", "p-steps/s", "us/p-step", "pairs/s", "neigh",
-              "B/p", "frc %", "sort %");
+              "wall", "dp [m]", "T", "steps", "p-steps/s", "us/p-step", "pairs/s", "neigh", "B/p",
+              "frc %", "sort %");
   std::fflush(stdout);
   for (const long size : opt.sizes) {
     for (const int t : opt.thread_list) {
@@ -362,10 +372,12 @@ json sweep(const Options& opt) {
           if (r["threads"].get<int>() == t_hi) b = &r;
         }
       if (a && b) {
-        const double s = (*b)["particle_steps_per_s"].get<double>() /
-                         (*a)["particle_steps_per_s"].get<double>();
-        speedups.push_back({{"particles", (*b)["particles"]}, {"threads_from", t_lo},
-                            {"threads_to", t_hi}, {"speedup", s}});
+        const double s =
+            (*b)["particle_steps_per_s"].get<double>() / (*a)["particle_steps_per_s"].get<double>();
+        speedups.push_back({{"particles", (*b)["particles"]},
+                            {"threads_from", t_lo},
+                            {"threads_to", t_hi},
+                            {"speedup", s}});
         std::printf("speed-up %d -> %d threads at %ld particles: %.3f\n", t_lo, t_hi,
                     (*b)["particles"].get<long>(), s);
       }
@@ -381,8 +393,10 @@ json sweep(const Options& opt) {
         hi = std::max(hi, c);
       }
     if (hi > 0) {
-      flatness.push_back({{"threads", t}, {"min_seconds_per_particle_step", lo},
-                          {"max_seconds_per_particle_step", hi}, {"max_over_min", hi / lo}});
+      flatness.push_back({{"threads", t},
+                          {"min_seconds_per_particle_step", lo},
+                          {"max_seconds_per_particle_step", hi},
+                          {"max_over_min", hi / lo}});
       std::printf("cost per particle-step on %d threads: %.4g .. %.4g us (max/min %.3f)\n", t,
                   1e6 * lo, 1e6 * hi, hi / lo);
     }
@@ -414,11 +428,13 @@ int main(int argc, char** argv) {
       "4 a guard tripped during the run."};
   Options opt;
   opt.case_path = defaultCasePath();
-  app.add_option("-n,--particles", opt.particles, "about this many particles, sand + wall (default 100000)")
+  app.add_option("-n,--particles", opt.particles,
+                 "about this many particles, sand + wall (default 100000)")
       ->check(CLI::Range(1000L, 100000000L));
   app.add_option("-t,--threads", opt.threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
-  app.add_option("-s,--steps", opt.steps, "timed steps (default: automatic)")->check(CLI::Range(1L, 1000000L));
+  app.add_option("-s,--steps", opt.steps, "timed steps (default: automatic)")
+      ->check(CLI::Range(1L, 1000000L));
   app.add_option("--warmup", opt.warmup, "warm-up steps before timing (default: automatic)")
       ->check(CLI::Range(0L, 1000000L));
   app.add_option("--json", opt.json_path, "write the figures as JSON to FILE ('-' for stdout)");
@@ -426,7 +442,8 @@ int main(int argc, char** argv) {
   app.add_option("--floor-factor", opt.floor_factor, "floor radius in column radii (default 1.5)")
       ->check(CLI::Range(1.0, 10.0));
   app.add_flag("--sweep", opt.sweep, "run every --sizes at every --thread-list");
-  app.add_option("--sizes", opt.sizes, "particle counts for --sweep (default 10k 30k 100k 300k 1M 2M)")
+  app.add_option("--sizes", opt.sizes,
+                 "particle counts for --sweep (default 10k 30k 100k 300k 1M 2M)")
       ->delimiter(',');
   app.add_option("--thread-list", opt.thread_list, "thread counts for --sweep (default 1,2)")
       ->delimiter(',');

@@ -24,14 +24,13 @@ void preflight(const scree::geometry::BuiltScene& scene, const scree::RunParamet
   std::printf("  %-24s %-6s %10s %12s\n", "part", "kind", "particles", "mass [kg]");
   std::size_t total = 0;
   for (const auto& part : scene.parts) {
-    std::printf("  %-24s %-6s %10zu %12.5g\n", part.name.c_str(), part.kind.c_str(),
-                part.particles, part.mass);
+    std::printf("  %-24s %-6s %10zu %12.5g\n", part.name.c_str(), part.kind.c_str(), part.particles,
+                part.mass);
     total += part.particles;
   }
   std::printf("  %-31s %10zu\n", "total", total);
   std::printf("  domain box: (%.4g, %.4g, %.4g) .. (%.4g, %.4g, %.4g) m\n", p.domain_min[0],
-              p.domain_min[1], p.domain_min[2], p.domain_max[0], p.domain_max[1],
-              p.domain_max[2]);
+              p.domain_min[1], p.domain_min[2], p.domain_max[0], p.domain_max[1], p.domain_max[2]);
   const double h = p.smoothingLength();
   const double c = p.soundSpeed();
   const double dt = p.cfl * h / c;

@@ -23,7 +23,8 @@ using io::FrameInfo;
 
 class FrameWriter {
  public:
-  FrameWriter(std::string dir, const RunParameters& params) : dir_(std::move(dir)), params_(params) {}
+  FrameWriter(std::string dir, const RunParameters& params)
+      : dir_(std::move(dir)), params_(params) {}
 
   void write(const FrameInfo& info, ParticleSet& particles) {
     io::writeFrame(path(io::frameFileName(info.index)), info, params_, particles);
@@ -113,8 +114,7 @@ int run(const RunOptions& opt) {
     start_step = cp.step;
     next_output = cp.next_output_time;
     next_index = cp.last_frame.index + 1;
-    log::info("resuming at t = " + std::to_string(cp.time) + " s, step " +
-              std::to_string(cp.step));
+    log::info("resuming at t = " + std::to_string(cp.time) + " s, step " + std::to_string(cp.step));
   }
 
   solver::Solver solver(params, particles);

@@ -10,7 +10,7 @@ struct RunOptions {
   std::string scene_path = "scene.h5";
   std::string out_dir = "frames";
   bool resume = false;
-  long max_steps = -1;           // stop after this many steps (for benchmarks and tests)
+  long max_steps = -1;            // stop after this many steps (for benchmarks and tests)
   double progress_seconds = 2.0;  // wall time between progress lines
 };
 

@@ -129,8 +129,8 @@ TEST_F(Files, OtherVersionIsAFormatErrorNamingBothVersions) {
     ASSERT_GE(f, 0);
     ASSERT_GE(H5Adelete(f, "scree_format_version"), 0);
     const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t a = H5Acreate2(f, "scree_format_version", H5T_STD_I32LE, space, H5P_DEFAULT,
-                               H5P_DEFAULT);
+    const hid_t a =
+        H5Acreate2(f, "scree_format_version", H5T_STD_I32LE, space, H5P_DEFAULT, H5P_DEFAULT);
     const int v = 99;
     ASSERT_GE(H5Awrite(a, H5T_NATIVE_INT, &v), 0);
     H5Aclose(a);
@@ -144,9 +144,7 @@ TEST_F(Files, OtherVersionIsAFormatErrorNamingBothVersions) {
   EXPECT_THAT(msg, HasSubstr("re-run sphprep/sphrun"));
 }
 
-TEST_F(Files, MissingFileIsAnIoError) {
-  EXPECT_THROW(readScene(path("nothing.h5")), IoError);
-}
+TEST_F(Files, MissingFileIsAnIoError) { EXPECT_THROW(readScene(path("nothing.h5")), IoError); }
 
 TEST_F(Files, TextFileIsAFormatError) {
   writeBytes(path("scene.h5"), "name: not hdf5\n");
@@ -208,11 +206,13 @@ TEST_F(Files, UnwritableTargetIsAnIoErrorAndLeavesNothing) {
   writeBytes(path("x_file"), "a regular file, not a folder");
   const std::string target = path("x_file/sub/out.h5");
   EXPECT_THROW(writeScene(target, Scene{sampleParams(), sampleParticles(3)}), IoError);
-  EXPECT_THAT(errorOf([&] { writeScene(target, Scene{sampleParams(), sampleParticles(3)}); }),
+  EXPECT_THAT(errorOf([&] {
+                writeScene(target, Scene{sampleParams(), sampleParticles(3)});
+              }),
               HasSubstr(target));
-  EXPECT_THROW(writeFrame(path("missing/frame.h5"), FrameInfo{}, sampleParams(),
-                          sampleParticles(3)),
-               IoError);
+  EXPECT_THROW(
+      writeFrame(path("missing/frame.h5"), FrameInfo{}, sampleParams(), sampleParticles(3)),
+      IoError);
   EXPECT_FALSE(fs::exists(path("missing")));
 }
 

@@ -20,7 +20,7 @@ class ConfigContext {
  public:
   std::string file;
   std::string text;
-  std::set<std::string> used;  // dotted paths read by the program
+  std::set<std::string> used;        // dotted paths read by the program
   bool bare_numbers_are_si = false;  // the case declared `units: SI`
   // Dotted paths set by --set, each with its assignment as typed ("material.rho=-1").
   std::map<std::string, std::string> overrides;
@@ -399,8 +399,8 @@ std::array<double, 3> ConfigNode::vector3(std::string_view key, const Dimension&
       if (!q) fail(key, reason);
     }
     if (!(q->dimension == d))
-      fail(key, "component " + std::to_string(c) + " has unit of " + q->dimension.str() +
-                    " but " + d.str() + " is expected (e.g. " + exampleUnit(d) + ")");
+      fail(key, "component " + std::to_string(c) + " has unit of " + q->dimension.str() + " but " +
+                    d.str() + " is expected (e.g. " + exampleUnit(d) + ")");
     out[static_cast<std::size_t>(c)] = q->si_value;
   }
   return out;

@@ -46,11 +46,9 @@ void ParticleSet::resize(std::size_t n) {
 namespace {
 template <class Storage>
 auto& componentOf(Storage& storage, const FieldSpec& spec, int component, bool type_ok) {
-  if (!type_ok)
-    throw Error("particle field '" + spec.name + "' accessed with the wrong type");
+  if (!type_ok) throw Error("particle field '" + spec.name + "' accessed with the wrong type");
   if (component < 0 || component >= spec.components)
-    throw Error("particle field '" + spec.name + "' has no component " +
-                std::to_string(component));
+    throw Error("particle field '" + spec.name + "' has no component " + std::to_string(component));
   return storage[static_cast<std::size_t>(component)];
 }
 }  // namespace

@@ -2,8 +2,8 @@
 #include "scree/core/run_parameters.h"
 
 #include <cmath>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "scree/core/config.h"
 #include "scree/core/error.h"
@@ -32,10 +32,10 @@ RunParameters parseRunParameters(const ConfigNode& root) {
   mat.friction_angle = m.quantity("phi", dim::kAngle, Bounds{0.0, 1.5533430342749532});  // 89 deg
   mat.cohesion = m.quantity("cohesion", dim::kPressure, 0.0, Bounds::nonNegative());
   mat.dilatancy_angle = m.quantity("dilatancy", dim::kAngle, 0.0, Bounds::closed(0.0, 0.0));
-  mat.model = m.choice("model",
-                       {"elastic", "mohr_coulomb_j2", "drucker_prager_plane_strain",
-                        "drucker_prager_compression"},
-                       mat.model);
+  mat.model = m.choice(
+      "model",
+      {"elastic", "mohr_coulomb_j2", "drucker_prager_plane_strain", "drucker_prager_compression"},
+      mat.model);
 
   if (auto pr = root.optionalChild("pressure")) {
     p.pressure_model = pr->choice("model", {"lithostatic", "elastic"}, p.pressure_model);
@@ -65,8 +65,8 @@ RunParameters parseRunParameters(const ConfigNode& root) {
   p.end_time = t.quantity("end", dim::kTime, Bounds::positive());
   if (!(p.end_time > p.start_time)) {
     std::ostringstream msg;
-    msg << "the end time " << p.end_time << " s must come after the start time "
-        << p.start_time << " s: raise time.end or lower time.start";
+    msg << "the end time " << p.end_time << " s must come after the start time " << p.start_time
+        << " s: raise time.end or lower time.start";
     t.fail("end", msg.str());
   }
   p.output_interval = t.quantity("output_interval", dim::kTime, Bounds::positive());

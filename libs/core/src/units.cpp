@@ -19,16 +19,16 @@ constexpr Dimension kForce{1, 1, -2, 0};
 constexpr Dimension kEnergy{2, 1, -2, 0};
 
 constexpr UnitSymbol kSymbols[] = {
-    {"m", 1.0, dim::kLength},        {"mm", 1e-3, dim::kLength},
-    {"cm", 1e-2, dim::kLength},      {"km", 1e3, dim::kLength},
-    {"um", 1e-6, dim::kLength},      {"kg", 1.0, dim::kMass},
-    {"g", 1e-3, dim::kMass},         {"t", 1e3, dim::kMass},
-    {"s", 1.0, dim::kTime},          {"ms", 1e-3, dim::kTime},
-    {"us", 1e-6, dim::kTime},        {"min", 60.0, dim::kTime},
-    {"N", 1.0, kForce},              {"kN", 1e3, kForce},
-    {"J", 1.0, kEnergy},             {"Pa", 1.0, dim::kPressure},
-    {"kPa", 1e3, dim::kPressure},    {"MPa", 1e6, dim::kPressure},
-    {"GPa", 1e9, dim::kPressure},    {"deg", std::numbers::pi / 180.0, dim::kAngle},
+    {"m", 1.0, dim::kLength},     {"mm", 1e-3, dim::kLength},
+    {"cm", 1e-2, dim::kLength},   {"km", 1e3, dim::kLength},
+    {"um", 1e-6, dim::kLength},   {"kg", 1.0, dim::kMass},
+    {"g", 1e-3, dim::kMass},      {"t", 1e3, dim::kMass},
+    {"s", 1.0, dim::kTime},       {"ms", 1e-3, dim::kTime},
+    {"us", 1e-6, dim::kTime},     {"min", 60.0, dim::kTime},
+    {"N", 1.0, kForce},           {"kN", 1e3, kForce},
+    {"J", 1.0, kEnergy},          {"Pa", 1.0, dim::kPressure},
+    {"kPa", 1e3, dim::kPressure}, {"MPa", 1e6, dim::kPressure},
+    {"GPa", 1e9, dim::kPressure}, {"deg", std::numbers::pi / 180.0, dim::kAngle},
     {"rad", 1.0, dim::kAngle},
 };
 
@@ -79,9 +79,10 @@ std::optional<Quantity> parseUnit(std::string_view unit, std::string* reason) {
     for (const auto& s : kSymbols)
       if (s.symbol == sym) found = &s;
     if (sym.empty() || !found) {
-      if (reason) *reason = "unknown unit '" + std::string(sym.empty() ? unit.substr(i, 1) : sym) +
-                            "' (known: m mm cm km um kg g t s ms us min N kN J Pa kPa MPa GPa "
-                            "deg rad, combined as in kg/m^3 or m s^-2)";
+      if (reason)
+        *reason = "unknown unit '" + std::string(sym.empty() ? unit.substr(i, 1) : sym) +
+                  "' (known: m mm cm km um kg g t s ms us min N kN J Pa kPa MPa GPa "
+                  "deg rad, combined as in kg/m^3 or m s^-2)";
       return std::nullopt;
     }
     int power = 1;

@@ -10,7 +10,8 @@ namespace {
 
 // Lattice index range covering [lo, hi] for points at (i + 1/2) dp.
 std::pair<long, long> range(double lo, double hi, double dp) {
-  return {static_cast<long>(std::floor(lo / dp - 0.5)), static_cast<long>(std::ceil(hi / dp - 0.5))};
+  return {static_cast<long>(std::floor(lo / dp - 0.5)),
+          static_cast<long>(std::ceil(hi / dp - 0.5))};
 }
 double site(long i, double dp) { return (static_cast<double>(i) + 0.5) * dp; }
 

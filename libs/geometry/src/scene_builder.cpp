@@ -104,8 +104,8 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
     for (int a = 0; a < 3; ++a)
       if (lo[a] < params.domain_min[a] || hi[a] > params.domain_max[a])
         d->fail("min", "the domain box does not hold every particle of the scene (particles span " +
-                           std::to_string(lo[a]) + " .. " + std::to_string(hi[a]) +
-                           " m on axis " + std::to_string(a) + ")");
+                           std::to_string(lo[a]) + " .. " + std::to_string(hi[a]) + " m on axis " +
+                           std::to_string(a) + ")");
   } else {
     const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
     const double margin = 0.25 * extent + 4.0 * dp;

@@ -77,8 +77,9 @@ void writeTextAtomically(const std::string& path, const std::string& text) {
       const std::string reason = n < 0 ? errnoText() : std::string("no progress");
       ::close(fd);
       ::unlink(tmp.c_str());
-      throw IoError(path, "cannot write the temporary file " + tmp + ": " + reason +
-                              "; the previous file, if any, is unchanged; check the disk has space");
+      throw IoError(path,
+                    "cannot write the temporary file " + tmp + ": " + reason +
+                        "; the previous file, if any, is unchanged; check the disk has space");
     }
     p += n;
     left -= static_cast<std::size_t>(n);

@@ -55,11 +55,11 @@ struct Header {
   std::string kind;
   std::string case_name, case_hash;
   std::uint64_t count = 0;
-  std::int32_t frame_index = 0;     // frames
-  double time = 0;                  // frames and checkpoints
-  std::int64_t step = 0;            // frames and checkpoints
-  double next_output_time = 0;      // checkpoints
-  FrameInfo last_frame;             // checkpoints
+  std::int32_t frame_index = 0;  // frames
+  double time = 0;               // frames and checkpoints
+  std::int64_t step = 0;         // frames and checkpoints
+  double next_output_time = 0;   // checkpoints
+  FrameInfo last_frame;          // checkpoints
 };
 
 // One field as stored: interleaved [particle][component].
@@ -230,10 +230,10 @@ void writeBody(hid_t file, const Contents& c) {
   for (const FieldData& f : c.fields) {
     const bool real = f.spec.type == FieldType::Float64;
     const std::vector<hsize_t> dims{h.count, static_cast<hsize_t>(f.spec.components)};
-    Handle d = real ? h5::writeDataset(group.get(), f.spec.name, H5T_IEEE_F64LE,
-                                       H5T_NATIVE_DOUBLE, dims, f.f64.data())
-                    : h5::writeDataset(group.get(), f.spec.name, H5T_STD_I32LE,
-                                       H5T_NATIVE_INT32, dims, f.i32.data());
+    Handle d = real ? h5::writeDataset(group.get(), f.spec.name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                                       dims, f.f64.data())
+                    : h5::writeDataset(group.get(), f.spec.name, H5T_STD_I32LE, H5T_NATIVE_INT32,
+                                       dims, f.i32.data());
     h5::writeAttr(d.get(), "unit", f.spec.unit);
     h5::writeAttr(d.get(), "type", std::string(real ? "float64" : "int32"));
     h5::writeAttr(d.get(), "components", static_cast<std::int32_t>(f.spec.components));
@@ -253,7 +253,8 @@ void writeFile(const std::string& target, const Contents& c) {
         H5Pset_obj_track_times(fcpl.get(), false) < 0)  // the root group's timestamps
       throw h5::WriteError("cannot make file properties");
     Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
-    if (!file.valid()) throw h5::WriteError("cannot create the file (HDF5: " + h5::lastError() + ")");
+    if (!file.valid())
+      throw h5::WriteError("cannot create the file (HDF5: " + h5::lastError() + ")");
     writeBody(file.get(), c);
     if (!file.close())
       throw h5::WriteError("cannot flush and close the file (HDF5: " + h5::lastError() + ")");
@@ -338,8 +339,7 @@ Contents readContents(const h5::Reader& r, hid_t file, std::uint64_t file_size,
   const std::int64_t version = r.intAttr(file, "scree_format_version");
   if (version != kFormatVersion)
     throw FormatError(path, "file format version " + std::to_string(version) +
-                                ", but this Scree reads version " +
-                                std::to_string(kFormatVersion) +
+                                ", but this Scree reads version " + std::to_string(kFormatVersion) +
                                 "; re-run sphprep/sphrun with this version to re-create it");
   Contents c;
   Header& h = c.header;
@@ -392,8 +392,8 @@ auto readFile(const std::string& path, const std::string& expected_kind, Build b
     throw IoError(path, "is a folder, not a " + expected_kind + " file; pass the file itself (" +
                             std::string(kindHint(expected_kind)) + ")");
   if (!fs::is_regular_file(path, ec))
-    throw IoError(path, "no such file; check the path (" + std::string(kindHint(expected_kind)) +
-                            ")");
+    throw IoError(path,
+                  "no such file; check the path (" + std::string(kindHint(expected_kind)) + ")");
   const std::uint64_t file_size = fs::file_size(path, ec);
   try {
     Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);

@@ -116,9 +116,9 @@ Handle writeDataset(hid_t loc, const std::string& name, hid_t file_type, hid_t m
   if (H5Pset_layout(dcpl.get(), H5D_CONTIGUOUS) < 0 ||
       H5Pset_alloc_time(dcpl.get(), H5D_ALLOC_TIME_EARLY) < 0)
     writeFail("cannot set the layout of dataset " + name);
-  Handle d(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(),
-                      H5P_DEFAULT),
-           H5Dclose);
+  Handle d(
+      H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
+      H5Dclose);
   if (!d.valid()) writeFail("cannot create dataset " + name);
   hsize_t total = 1;
   for (hsize_t n : dims) total *= n;

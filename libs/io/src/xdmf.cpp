@@ -23,12 +23,23 @@ std::string xmlEscape(const std::string& s) {
   std::string out;
   for (char ch : s) {
     switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += ch;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += ch;
     }
   }
   return out;
@@ -43,11 +54,16 @@ std::string exact(double v) {
 
 const char* attributeType(int components) {
   switch (components) {
-    case 1: return "Scalar";
-    case 3: return "Vector";
-    case 6: return "Tensor6";  // xx yy zz xy yz zx, the order of FieldSpec
-    case 9: return "Tensor";
-    default: return "Matrix";
+    case 1:
+      return "Scalar";
+    case 3:
+      return "Vector";
+    case 6:
+      return "Tensor6";  // xx yy zz xy yz zx, the order of FieldSpec
+    case 9:
+      return "Tensor";
+    default:
+      return "Matrix";
   }
 }
 
@@ -82,8 +98,9 @@ std::vector<std::string> listFrames(const std::string& folder) {
   }
   if (ec) throw IoError(folder, "cannot list the frames folder: " + ec.message());
   if (found.empty())
-    throw IoError(folder, "the folder holds no frame files (frame_NNNNN.h5); run sphrun first "
-                          "or check the path");
+    throw IoError(folder,
+                  "the folder holds no frame files (frame_NNNNN.h5); run sphrun first "
+                  "or check the path");
   std::sort(found.begin(), found.end());
   std::vector<std::string> out;
   for (auto& f : found) out.push_back(std::move(f.second));
@@ -95,8 +112,8 @@ void writeXdmfSeries(const std::string& xdmf_path, const std::vector<std::string
                      const std::vector<FieldSpec>& fields) {
   if (infos.size() != frame_files.size() || counts.size() != frame_files.size())
     throw Error("writeXdmfSeries: " + std::to_string(frame_files.size()) + " frame files but " +
-                std::to_string(infos.size()) + " frame infos and " +
-                std::to_string(counts.size()) + " particle counts");
+                std::to_string(infos.size()) + " frame infos and " + std::to_string(counts.size()) +
+                " particle counts");
   const FieldSpec* position = nullptr;
   for (const FieldSpec& f : fields)
     if (f.name == field::kPosition && f.in_frames) position = &f;

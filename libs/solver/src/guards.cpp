@@ -7,10 +7,14 @@ namespace scree::solver {
 
 const char* guardName(GuardKind k) {
   switch (k) {
-    case GuardKind::kNotFinite: return "not-finite";
-    case GuardKind::kLeftDomain: return "left-domain";
-    case GuardKind::kTimeStepCollapse: return "time-step-collapse";
-    case GuardKind::kDensityRunaway: return "density-runaway";
+    case GuardKind::kNotFinite:
+      return "not-finite";
+    case GuardKind::kLeftDomain:
+      return "left-domain";
+    case GuardKind::kTimeStepCollapse:
+      return "time-step-collapse";
+    case GuardKind::kDensityRunaway:
+      return "density-runaway";
   }
   return "unknown";
 }

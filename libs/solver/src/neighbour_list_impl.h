@@ -10,8 +10,8 @@
 namespace scree::solver {
 
 template <class Wanted>
-void NeighbourList::build(const CellGrid& grid, const double* x, const double* y,
-                          const double* z, double radius, Wanted&& wanted) {
+void NeighbourList::build(const CellGrid& grid, const double* x, const double* y, const double* z,
+                          double radius, Wanted&& wanted) {
   const auto n = static_cast<std::int64_t>(grid.particleCount());
   const double r2max = radius * radius;
   const int threads = std::min(omp_get_max_threads(), 255);

@@ -7,10 +7,10 @@
 #include <chrono>
 #include <cmath>
 
+#include "neighbour_list_impl.h"
 #include "scree/core/error.h"
 #include "scree/solver/guards.h"
 #include "scree/solver/kernels.h"
-#include "neighbour_list_impl.h"
 #include "scree/solver/pair_physics.h"
 
 namespace scree::solver {
@@ -32,7 +32,8 @@ Solver::Solver(const RunParameters& params, ParticleSet& particles)
     : params_(params), particles_(particles), yield_(makeYieldSurface(params.material)) {
   if (!(params_.bulk_modulus > 0)) throw Error("solver: bulk modulus not resolved (K = 0)");
   if (params_.kernel != "cubic_spline" && params_.kernel != "wendland_c2")
-    throw Error("unknown kernel '" + params_.kernel + "'; valid names are: cubic_spline, wendland_c2");
+    throw Error("unknown kernel '" + params_.kernel +
+                "'; valid names are: cubic_spline, wendland_c2");
   h_ = params_.smoothingLength();
   support_ = params_.kernelSupportRadius();
   cell_size_ = support_ * (1.0 + kCellSkin);
@@ -66,16 +67,17 @@ std::size_t Solver::bytesPerParticle() const {
 
 Solver::State Solver::currentState() {
   auto p = [&](std::string_view f, int c) { return particles_.f64(f, c).data(); };
-  State s{p(field::kPosition, 0), p(field::kPosition, 1), p(field::kPosition, 2),
-          p(field::kVelocity, 0), p(field::kVelocity, 1), p(field::kVelocity, 2),
+  State s{p(field::kPosition, 0), p(field::kPosition, 1),
+          p(field::kPosition, 2), p(field::kVelocity, 0),
+          p(field::kVelocity, 1), p(field::kVelocity, 2),
           p(field::kDensity, 0),  {}};
   for (int c = 0; c < 6; ++c) s.s[c] = p(field::kDeviatoricStress, c);
   return s;
 }
 
 Solver::State Solver::halfState() {
-  State s{hx_.data(), hy_.data(), hz_.data(), hvx_.data(), hvy_.data(), hvz_.data(), hrho_.data(),
-          {}};
+  State s{hx_.data(),  hy_.data(),  hz_.data(),   hvx_.data(),
+          hvy_.data(), hvz_.data(), hrho_.data(), {}};
   for (int c = 0; c < 6; ++c) s.s[c] = hs_[c].data();
   return s;
 }
@@ -89,12 +91,10 @@ void Solver::sortParticles() {
   // Wall particles with no sand within a cell take no part in the step: nothing reads them.
   grid_.markCellsNear([&](std::uint32_t j) { return kind_[j] == kSand; }, cells_near_sand_);
   // Sand always; walls only where sand may reach them (their density sums read sand).
-  neighbours_.build(grid_, particles_.f64(field::kPosition, 0).data(),
-                    particles_.f64(field::kPosition, 1).data(),
-                    particles_.f64(field::kPosition, 2).data(), cell_size_,
-                    [&](std::uint32_t p) {
-                      return kind_[p] == kSand || cells_near_sand_[grid_.cellOf(p)] != 0;
-                    });
+  neighbours_.build(
+      grid_, particles_.f64(field::kPosition, 0).data(), particles_.f64(field::kPosition, 1).data(),
+      particles_.f64(field::kPosition, 2).data(), cell_size_,
+      [&](std::uint32_t p) { return kind_[p] == kSand || cells_near_sand_[grid_.cellOf(p)] != 0; });
 }
 
 // sigma/rho^2 of each particle with sigma = -P I + S (sand, S already on the yield surface)
@@ -205,8 +205,7 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
       d.ax[i] = sum.ax + gx0;
       d.ay[i] = sum.ay + gy0;
       d.az[i] = sum.az + gz0;
-    } else if (!summation_ &&
-               cells_near_sand_[grid_.cellOf(static_cast<std::uint32_t>(i))]) {
+    } else if (!summation_ && cells_near_sand_[grid_.cellOf(static_cast<std::uint32_t>(i))]) {
       // Dynamic boundary particle: only its density evolves (Crespo et al. 2007); with
       // summation density nothing of it evolves at all.
       forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {

@@ -40,10 +40,10 @@ class ConfigNode {
   ConfigNode& operator=(const ConfigNode&);
 
   bool has(std::string_view key) const;
-  ConfigNode child(std::string_view key) const;                  // required map
+  ConfigNode child(std::string_view key) const;  // required map
   std::optional<ConfigNode> optionalChild(std::string_view key) const;
-  std::vector<ConfigNode> list(std::string_view key) const;      // required sequence of maps
-  std::vector<std::string> keys() const;                         // keys of this map
+  std::vector<ConfigNode> list(std::string_view key) const;  // required sequence of maps
+  std::vector<std::string> keys() const;                     // keys of this map
 
   // A quantity with a unit, converted to SI; required, or with a default in SI.
   double quantity(std::string_view key, const Dimension& d, Bounds b = {}) const;

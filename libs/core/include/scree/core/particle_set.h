@@ -16,9 +16,9 @@ enum class FieldType : int { Float64 = 0, Int32 = 1 };
 struct FieldSpec {
   std::string name;
   FieldType type = FieldType::Float64;
-  int components = 1;      // 1 scalar, 3 vector, 6 symmetric tensor (xx yy zz xy yz zx)
-  std::string unit;        // SI unit, for files and reports
-  bool in_frames = true;   // written to every output frame
+  int components = 1;         // 1 scalar, 3 vector, 6 symmetric tensor (xx yy zz xy yz zx)
+  std::string unit;           // SI unit, for files and reports
+  bool in_frames = true;      // written to every output frame
   bool in_checkpoint = true;  // needed to resume bit-identically
 };
 
@@ -54,14 +54,15 @@ class ParticleSet {
 
 // The names of the fields every scene has, declared once.
 namespace field {
-inline constexpr std::string_view kPosition = "position";                  // m
-inline constexpr std::string_view kVelocity = "velocity";                  // m/s
-inline constexpr std::string_view kDensity = "density";                    // kg/m^3
-inline constexpr std::string_view kMass = "mass";                          // kg
+inline constexpr std::string_view kPosition = "position";                   // m
+inline constexpr std::string_view kVelocity = "velocity";                   // m/s
+inline constexpr std::string_view kDensity = "density";                     // kg/m^3
+inline constexpr std::string_view kMass = "mass";                           // kg
 inline constexpr std::string_view kDeviatoricStress = "deviatoric_stress";  // Pa, xx yy zz xy yz zx
-inline constexpr std::string_view kPressure = "pressure";                  // Pa (derived, frames only)
-inline constexpr std::string_view kKind = "kind";      // 0 sand, 1 wall
-inline constexpr std::string_view kWallId = "wall_id";  // index into the scene's wall names, -1 for sand
+inline constexpr std::string_view kPressure = "pressure";  // Pa (derived, frames only)
+inline constexpr std::string_view kKind = "kind";          // 0 sand, 1 wall
+inline constexpr std::string_view kWallId =
+    "wall_id";  // index into the scene's wall names, -1 for sand
 inline constexpr std::string_view kNormal = "normal";  // outward wall normal (walls), zero for sand
 inline constexpr std::string_view kId = "id";          // original index, stable across sorting
 }  // namespace field

@@ -40,8 +40,8 @@ struct RunParameters {
   // seed's choice, factor 50); "elastic": K = E / (3 (1 - 2 nu)) (Bui 2008).
   std::string pressure_model = "lithostatic";
   double pressure_factor = 50;
-  double max_height = 0;     // H_max of the fills, m (set by sphprep)
-  double bulk_modulus = 0;   // K, Pa, resolved from the above by resolveBulkModulus()
+  double max_height = 0;    // H_max of the fills, m (set by sphprep)
+  double bulk_modulus = 0;  // K, Pa, resolved from the above by resolveBulkModulus()
 
   double viscosity_alpha = 0.1;  // Monaghan artificial viscosity
   double viscosity_beta = 0.0;
@@ -70,11 +70,11 @@ struct RunParameters {
   bool density_lift_on_tension = false;
 
   std::string integrator = "predictor_corrector";
-  double cfl = 0.2;           // C in dt = C h / (c + |v|max)
-  double force_cfl = 0.25;    // C in dt = C sqrt(h / |a|max)
-  double start_time = 0;      // s
-  double end_time = 0;        // s
-  double output_interval = 0; // s
+  double cfl = 0.2;            // C in dt = C h / (c + |v|max)
+  double force_cfl = 0.25;     // C in dt = C sqrt(h / |a|max)
+  double start_time = 0;       // s
+  double end_time = 0;         // s
+  double output_interval = 0;  // s
   std::array<double, 3> gravity{0, 0, -9.81};
 
   // Guards (SPEC/issue: stop with a diagnosis, never silently).

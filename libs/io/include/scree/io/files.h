@@ -20,9 +20,9 @@ struct Scene {
 };
 
 struct FrameInfo {
-  int index = 0;     // 0, 1, 2, ... in output order
-  double time = 0;   // simulated time, s
-  long step = 0;     // solver step count
+  int index = 0;    // 0, 1, 2, ... in output order
+  double time = 0;  // simulated time, s
+  long step = 0;    // solver step count
 };
 
 struct Frame {
@@ -33,10 +33,10 @@ struct Frame {
 
 // What the solver needs, beyond the particles, to continue bit-identically.
 struct Checkpoint {
-  FrameInfo last_frame;           // the last frame written before this checkpoint
-  double time = 0;                // simulated time of the state, s
+  FrameInfo last_frame;  // the last frame written before this checkpoint
+  double time = 0;       // simulated time of the state, s
   long step = 0;
-  double next_output_time = 0;    // s
+  double next_output_time = 0;       // s
   std::vector<double> solver_state;  // opaque numbers the solver saves (e.g. last dt)
   RunParameters params;
   ParticleSet particles;  // the fields marked in_checkpoint

@@ -37,8 +37,8 @@ class CellGrid {
       for (int dy = -1; dy <= 1; ++dy) {
         const int jy = iy + dy;
         if (jy < 0 || jy >= static_cast<int>(ny_)) continue;
-        const std::uint32_t row = nx_ * (static_cast<std::uint32_t>(jy) +
-                                         ny_ * static_cast<std::uint32_t>(jz));
+        const std::uint32_t row =
+            nx_ * (static_cast<std::uint32_t>(jy) + ny_ * static_cast<std::uint32_t>(jz));
         const std::uint32_t b = cell_start_[row + static_cast<std::uint32_t>(x0)];
         const std::uint32_t e = cell_start_[row + static_cast<std::uint32_t>(x1) + 1];
         for (std::uint32_t j = b; j < e; ++j) f(j);
@@ -63,8 +63,7 @@ class CellGrid {
       const int ix = static_cast<int>(c % nx_), iy = static_cast<int>((c / nx_) % ny_),
                 iz = static_cast<int>(c / (nx_ * ny_));
       for (int jz = std::max(iz - 1, 0); jz <= std::min(iz + 1, static_cast<int>(nz_) - 1); ++jz)
-        for (int jy = std::max(iy - 1, 0); jy <= std::min(iy + 1, static_cast<int>(ny_) - 1);
-             ++jy)
+        for (int jy = std::max(iy - 1, 0); jy <= std::min(iy + 1, static_cast<int>(ny_) - 1); ++jy)
           for (int jx = std::max(ix - 1, 0); jx <= std::min(ix + 1, static_cast<int>(nx_) - 1);
                ++jx)
             near[static_cast<std::uint32_t>(jx) +

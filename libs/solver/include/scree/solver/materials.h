@@ -38,8 +38,7 @@ struct YieldSurface {
 YieldSurface makeYieldSurface(const MaterialParameters& m);
 
 inline double secondInvariant(const Sym6& s) {  // J2 = S:S/2
-  return 0.5 * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) + s[3] * s[3] + s[4] * s[4] +
-         s[5] * s[5];
+  return 0.5 * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) + s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
 }
 
 // Return mapping (Bui 2008 section 3.3, in the order of SPEC section 6):

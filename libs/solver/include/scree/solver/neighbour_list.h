@@ -23,15 +23,15 @@ class NeighbourList {
   // Lists, for every particle k with wanted(k), the candidates j (k itself included) with
   // |x_k - x_j| < radius. Others get an empty list.
   template <class Wanted>
-  void build(const CellGrid& grid, const double* x, const double* y, const double* z,
-             double radius, Wanted&& wanted);
+  void build(const CellGrid& grid, const double* x, const double* y, const double* z, double radius,
+             Wanted&& wanted);
 
   std::span<const std::uint32_t> of(std::uint32_t k) const {
     return {per_thread_[owner_[k]].data() + begin_[k], count_[k]};
   }
   std::size_t bytes() const {
-    std::size_t b = (begin_.capacity() + count_.capacity()) * sizeof(std::uint32_t) +
-                    owner_.capacity();
+    std::size_t b =
+        (begin_.capacity() + count_.capacity()) * sizeof(std::uint32_t) + owner_.capacity();
     for (const auto& t : per_thread_) b += t.capacity() * sizeof(std::uint32_t);
     return b;
   }
@@ -42,7 +42,7 @@ class NeighbourList {
   std::vector<std::vector<std::uint32_t>> per_thread_;
   std::vector<std::uint32_t> begin_;  // offset of particle k's entries in its thread's buffer
   std::vector<std::uint32_t> count_;
-  std::vector<std::uint8_t> owner_;   // the thread whose buffer holds particle k's entries
+  std::vector<std::uint8_t> owner_;  // the thread whose buffer holds particle k's entries
 };
 
 }  // namespace scree::solver

@@ -19,12 +19,11 @@ struct ArtificialViscosity {
 
 // Accumulators of one particle i over its neighbours j.
 struct PairSums {
-  double drho = 0;               // continuity: sum m_j v_ij . g
+  double drho = 0;                // continuity: sum m_j v_ij . g
   double ax = 0, ay = 0, az = 0;  // momentum: sum m_j (A_i + A_j - Pi I) . g, A = sigma/rho^2
   double L[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // grad v: sum V_j (v_j - v_i) (x) g
 
-  void continuity(double m_j, double vx, double vy, double vz, double gx, double gy,
-                  double gz) {
+  void continuity(double m_j, double vx, double vy, double vz, double gx, double gy, double gz) {
     drho += m_j * (vx * gx + vy * gy + vz * gz);
   }
   // A is sigma_i/rho_i^2 + sigma_j/rho_j^2 (xx yy zz xy yz zx), pi the viscosity term.

@@ -26,10 +26,10 @@ struct PhaseSeconds {
 
 struct StepStats {
   double dt = 0;
-  double max_speed = 0;          // sand, m/s
-  double max_acceleration = 0;   // sand, m/s^2
-  double kinetic_energy = 0;     // sand, J
-  std::uint64_t pairs = 0;       // neighbour pairs inside the support, per force pass
+  double max_speed = 0;         // sand, m/s
+  double max_acceleration = 0;  // sand, m/s^2
+  double kinetic_energy = 0;    // sand, J
+  std::uint64_t pairs = 0;      // neighbour pairs inside the support, per force pass
 };
 
 class Solver {
@@ -77,7 +77,7 @@ class Solver {
   void sumDensity(const Kernel& kernel, const State& s);
   void sumDensity(const State& s);
   bool densityPlausible(double rho_over_rho0) const;
-  void prepareStress(const State& s);             // sigma/rho^2 per particle
+  void prepareStress(const State& s);  // sigma/rho^2 per particle
   double stableTimeStep(const State& s, const Derivatives& d);
   double applyReturnMap(double rho, Sym6& dev) const;  // returns the density after it
 
@@ -88,7 +88,7 @@ class Solver {
   CellGrid grid_;
   NeighbourList neighbours_;
   std::vector<std::uint32_t> order_;
-  std::vector<std::int32_t> kind_;  // cached after each sort
+  std::vector<std::int32_t> kind_;             // cached after each sort
   std::vector<std::uint8_t> cells_near_sand_;  // per cell, after each sort
   // Scratch, sized once: half-step state, two sets of derivatives, sigma/rho^2 per particle.
   std::vector<double> hx_, hy_, hz_, hvx_, hvy_, hvz_, hrho_;
