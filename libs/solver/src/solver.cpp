@@ -205,24 +205,24 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
       d.ax[i] = sum.ax + gx0;
       d.ay[i] = sum.ay + gy0;
       d.az[i] = sum.az + gz0;
-    } else if (!summation_ && cells_near_sand_[grid_.cellOf(static_cast<std::uint32_t>(i))]) {
-      // Dynamic boundary particle: only its density evolves (Crespo et al. 2007); with
-      // summation density nothing of it evolves at all.
-      forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
-        if (kind_[j] != kSand) return;
-        const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= r2max) return;
-        ++count;
-        const double F = kernel.gradFactor(std::sqrt(r2));
-        sum.continuity(mass[j], vxi - s.vx[j], vyi - s.vy[j], vzi - s.vz[j], F * dx, F * dy,
-                       F * dz);
-      });
-      for (int c = 0; c < 6; ++c) d.ds[c][i] = 0.0;
-      d.ax[i] = d.ay[i] = d.az[i] = 0.0;
     } else {
+      // Dynamic boundary particle: fixed, only its density evolves (Crespo et al. 2007), and
+      // with summation density not even that; nothing to do far from sand.
       for (int c = 0; c < 6; ++c) d.ds[c][i] = 0.0;
       d.ax[i] = d.ay[i] = d.az[i] = 0.0;
+      if (!summation_) {
+        // Walls far from sand have empty neighbour lists (sortParticles), so this is free.
+        forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+          if (kind_[j] != kSand) return;
+          const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
+          const double r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 >= r2max) return;
+          ++count;
+          const double F = kernel.gradFactor(std::sqrt(r2));
+          sum.continuity(mass[j], vxi - s.vx[j], vyi - s.vy[j], vzi - s.vz[j], F * dx, F * dy,
+                         F * dz);
+        });
+      }
     }
     d.drho[i] = sum.drho;
     pairs += count;
@@ -386,7 +386,6 @@ void Solver::checkGuards() const {
   const auto& hi = params_.domain_max;
   // Find the first offending particle in index order, so the report is deterministic.
   std::int64_t bad = n;
-  int what = 0;
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (std::int64_t i = 0; i < n; ++i) {
     double sum = x[i] + y[i] + z[i] + vx[i] + vy[i] + vz[i] + rho[i];
@@ -402,7 +401,6 @@ void Solver::checkGuards() const {
   const std::array<double, 3> p{x[i], y[i], z[i]};
   double sum = x[i] + y[i] + z[i] + vx[i] + vy[i] + vz[i] + rho[i];
   for (int c = 0; c < 6; ++c) sum += particles_.f64(field::kDeviatoricStress, c)[i];
-  (void)what;
   if (!std::isfinite(sum))
     throw GuardError(GuardKind::kNotFinite, step_, time_, ids[i], p,
                      "NaN or inf in position, velocity, density or stress: the time step may be "

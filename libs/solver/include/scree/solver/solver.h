@@ -87,7 +87,6 @@ class Solver {
   double h_, support_, cell_size_, sound_speed_, shear_modulus_;
   CellGrid grid_;
   NeighbourList neighbours_;
-  std::vector<std::uint32_t> order_;
   std::vector<std::int32_t> kind_;             // cached after each sort
   std::vector<std::uint8_t> cells_near_sand_;  // per cell, after each sort
   // Scratch, sized once: half-step state, two sets of derivatives, sigma/rho^2 per particle.
