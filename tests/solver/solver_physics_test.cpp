@@ -241,6 +241,106 @@ TEST(SolverPhysics, BlockSlidesFreelyOverAPressureOnlyFloor) {
                                   << " % of the momentum";
 }
 
+// A block on a `coulomb` floor under gravity tilted by zeta from the floor's normal (the
+// floor is the incline): REFERENCE.md, closed-form checks, "block sliding on an incline":
+// while it slides, its centre of mass accelerates at g sin zeta - tan(delta) N/M along the
+// slope, N the floor's normal push; it stays at rest where tan delta >= tan zeta.
+// The block starts stress-free, lands on the floor and rings (N/M swings between 0.6 and
+// 1.3 g for the first 10 ms). Its rear corner, where the base friction pulls, goes into
+// tension, and there the walls pull the sand (the kernel completes its tensile stress), which
+// is no contact: so N is the solver's sum of the pushes (StepStats::wall_normal_force),
+// averaged over the window (10-30 ms) of the acceleration along the slope, and is checked
+// against the weight's normal part separately.
+struct SlideResult {
+  double acceleration = 0, normal = 0, speed = 0;  // along, mean N/M, speed at the end
+};
+SlideResult slideOnCoulombFloor(double zeta_deg, double delta_deg) {
+  RunParameters p = baseParameters(0.01, "continuity");
+  // An elastic block, so that it moves as one body and what slows it is the floor alone (on
+  // the yield surface its stress-free top layer would flow over the rest).
+  p.material.model = "elastic";
+  p.viscosity_alpha = 1.0;  // the seed's value: damps the block's ringing as it lands
+  p.boundary_model = "coulomb";
+  const double deg = std::numbers::pi / 180;
+  p.wall_friction_angle = delta_deg * deg;
+  p.gravity = {9.81 * std::sin(zeta_deg * deg), 0, -9.81 * std::cos(zeta_deg * deg)};
+  const double dp = p.particle_spacing;
+  ParticleSet set;
+  addStandardFields(set);
+  const double mass = latticeMass(p);
+  const int w = 8, hgt = 4, margin = 3;
+  for (int k = -2; k < hgt; ++k)
+    for (int j = (k < 0 ? -margin : 0); j < (k < 0 ? w + margin : w); ++j)
+      for (int i = (k < 0 ? -margin : 0); i < (k < 0 ? w + margin : w); ++i) {
+        addParticle(set, p, mass, (i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp,
+                    k < 0 ? kWall : kSand);
+        if (k < 0) set.f64(field::kNormal, 2)[set.size() - 1] = 1.0;  // the floor faces up
+      }
+  auto meanVelocity = [&](int c) {
+    double mv = 0, m = 0;
+    for (std::size_t i = 0; i < set.size(); ++i)
+      if (set.i32(field::kKind)[i] == kSand) {
+        mv += set.f64(field::kMass)[i] * set.f64(field::kVelocity, c)[i];
+        m += set.f64(field::kMass)[i];
+      }
+    return mv / m;
+  };
+  Solver solver(p, set);
+  while (solver.time() < 0.01) solver.step();
+  const double t1 = solver.time(), vx1 = meanVelocity(0);
+  double impulse = 0, block_mass = 0;
+  while (solver.time() < 0.03) {
+    solver.step();
+    impulse += solver.lastStats().wall_normal_force * solver.lastStats().dt;
+  }
+  for (std::size_t i = 0; i < set.size(); ++i)
+    if (set.i32(field::kKind)[i] == kSand) block_mass += set.f64(field::kMass)[i];
+  const double span = solver.time() - t1;
+  SlideResult r;
+  r.speed = meanVelocity(0);
+  r.acceleration = (r.speed - vx1) / span;
+  r.normal = impulse / span / block_mass;
+  if (verbose())
+    for (int layer = 0; layer < hgt; ++layer) {
+      double v = 0, c = 0;
+      for (std::size_t i = 0; i < set.size(); ++i) {
+        const double z = set.f64(field::kPosition, 2)[i];
+        if (set.i32(field::kKind)[i] == kSand && z > layer * dp && z < (layer + 1) * dp)
+          v += set.f64(field::kVelocity, 0)[i], ++c;
+      }
+      std::printf("  layer %d: %g particles, vx %.4g m/s\n", layer, c, v / c);
+    }
+  if (verbose())
+    std::printf(
+        "coulomb floor: zeta %.0f delta %.0f: a %.4f m/s^2, N/M %.4f m/s^2, "
+        "v(30 ms) %.3g m/s\n",
+        zeta_deg, delta_deg, r.acceleration, r.normal, r.speed);
+  return r;
+}
+
+// Sliding: zeta 30 deg, delta 20 deg (a frictionless floor would give g sin zeta = 4.905
+// m/s^2). 3 %: the friction acts on the layers that touch the floor and reaches the rest of
+// the block through its elastic shear, which rings.
+TEST(SolverPhysics, BlockSlidesDownACoulombInclineAtTheClosedFormAcceleration) {
+  const double deg = std::numbers::pi / 180;
+  const SlideResult r = slideOnCoulombFloor(30, 20);
+  const double expected = 9.81 * std::sin(30 * deg) - std::tan(20 * deg) * r.normal;
+  EXPECT_NEAR(r.acceleration / expected, 1.0, 0.03)
+      << "measured " << r.acceleration << " m/s^2, g sin zeta - tan delta N/M = " << expected;
+  // The pushes carry the block's weight normal to the floor, and more where its rear is in
+  // tension (above): within 20 % of g cos zeta.
+  EXPECT_NEAR(r.normal / (9.81 * std::cos(30 * deg)), 1.0, 0.2);
+}
+
+// Sticking: zeta 15 deg under delta 35 deg: tan delta > tan zeta, and by enough that the
+// ringing normal force (at least 0.45 g while the block settles) always holds it. Free, it
+// would reach g sin(15 deg) 0.03 s = 0.076 m/s; allow 1 % of that.
+TEST(SolverPhysics, BlockStaysOnACoulombInclineFlatterThanItsFrictionAngle) {
+  const SlideResult r = slideOnCoulombFloor(15, 35);
+  const double free_speed = 9.81 * std::sin(15 * std::numbers::pi / 180) * 0.03;
+  EXPECT_LT(std::abs(r.speed), 0.01 * free_speed) << "the block slid at " << r.speed << " m/s";
+}
+
 struct ColumnResult {
   double slope_over_rho_g = 0;  // d sigma_v / d depth / (rho0 g), fitted in the interior
   double k_ratio = 0;           // sigma_h / sigma_v in the interior at mid-depth

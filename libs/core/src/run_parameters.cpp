@@ -49,8 +49,13 @@ RunParameters parseRunParameters(const ConfigNode& root) {
     p.viscosity_alpha = v->number("alpha", p.viscosity_alpha, Bounds::closed(0, 10));
     p.viscosity_beta = v->number("beta", p.viscosity_beta, Bounds::closed(0, 10));
   }
-  if (auto b = root.optionalChild("boundary"))
-    p.boundary_model = b->choice("model", {"pressure_only", "no_slip"}, p.boundary_model);
+  if (auto b = root.optionalChild("boundary")) {
+    p.boundary_model =
+        b->choice("model", {"pressure_only", "no_slip", "coulomb"}, p.boundary_model);
+    p.wall_friction_angle = b->quantity("friction_angle", dim::kAngle, mat.friction_angle,
+                                        Bounds::closed(0.0, 1.5533430342749532));
+  }
+  if (p.wall_friction_angle < 0) p.wall_friction_angle = mat.friction_angle;
   if (auto d = root.optionalChild("density")) {
     p.density_model = d->choice("model", {"summation", "continuity"}, p.density_model);
     p.density_min_ratio = d->number("min_ratio", p.density_min_ratio, Bounds::closed(0.5, 1.0));
@@ -129,6 +134,7 @@ std::string toJson(const RunParameters& p) {
       {"viscosity_beta", p.viscosity_beta},
       {"viscosity_epsilon", p.viscosity_epsilon},
       {"boundary_model", p.boundary_model},
+      {"wall_friction_angle", p.wall_friction_angle},
       {"density_model", p.density_model},
       {"density_min_ratio", p.density_min_ratio},
       {"density_lift_on_tension", p.density_lift_on_tension},
@@ -176,6 +182,7 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
     p.viscosity_beta = j.at("viscosity_beta");
     p.viscosity_epsilon = j.at("viscosity_epsilon");
     p.boundary_model = j.at("boundary_model");
+    p.wall_friction_angle = j.value("wall_friction_angle", p.material.friction_angle);
     p.density_model = j.value("density_model", std::string("continuity"));
     p.density_min_ratio = j.value("density_min_ratio", 0.0);
     p.density_lift_on_tension = j.value("density_lift_on_tension", true);

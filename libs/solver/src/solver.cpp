@@ -44,12 +44,16 @@ Solver::Solver(const RunParameters& params, ParticleSet& particles)
     throw Error("unknown density model '" + params_.density_model +
                 "'; valid names are: summation, continuity");
   summation_ = params_.density_model == "summation";
+  coulomb_ = params_.boundary_model == "coulomb";
+  wall_friction_ = std::tan(params_.wall_friction_angle);
   const std::size_t n = particles_.size();
   for (auto* v : {&hx_, &hy_, &hz_, &hvx_, &hvy_, &hvz_, &hrho_}) v->resize(n);
   for (auto& v : hs_) v.resize(n);
   for (auto* d : {&d0_, &d1_}) {
     for (auto* v : {&d->ax, &d->ay, &d->az, &d->drho}) v->resize(n);
     for (auto& v : d->ds) v.resize(n);
+    if (coulomb_)
+      for (auto* v : {&d->push, &d->nx, &d->ny, &d->nz}) v->resize(n);
   }
   for (auto& v : stress_over_rho2_) v.resize(n);
   kind_.resize(n);
@@ -59,7 +63,8 @@ std::size_t Solver::bytesPerParticle() const {
   std::size_t fields = 0;
   for (const auto& f : particles_.fields())
     fields += static_cast<std::size_t>(f.components) * (f.type == FieldType::Float64 ? 8 : 4);
-  const std::size_t scratch = (7 + 6) * 8 + 2 * 10 * 8 + 6 * 8 + 4 /*kind*/ + 4 /*order*/;
+  const std::size_t scratch =
+      (7 + 6) * 8 + 2 * (coulomb_ ? 14 : 10) * 8 + 6 * 8 + 4 /*kind*/ + 4 /*order*/;
   const std::size_t permute_buffer = 8;
   const std::size_t n = std::max<std::size_t>(particles_.size(), 1);
   return fields + scratch + permute_buffer + grid_.bytesPerParticle() + neighbours_.bytes() / n;
@@ -161,6 +166,9 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
   const double gx0 = params_.gravity[0], gy0 = params_.gravity[1], gz0 = params_.gravity[2];
   const auto& A = stress_over_rho2_;
   const bool no_slip = params_.boundary_model == "no_slip";
+  const double* wall_nx = particles_.f64(field::kNormal, 0).data();
+  const double* wall_ny = particles_.f64(field::kNormal, 1).data();
+  const double* wall_nz = particles_.f64(field::kNormal, 2).data();
   std::uint64_t pairs = 0;
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -168,6 +176,8 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
     const double vxi = s.vx[i], vyi = s.vy[i], vzi = s.vz[i];
     const double rhoi = s.rho[i];
     PairSums sum;
+    PairSums wall;                     // coulomb: the walls' share of the momentum sum, kept apart
+    double wnx = 0, wny = 0, wnz = 0;  // coulomb: kernel-weighted sum of the wall normals
     std::uint64_t count = 0;
     if (kind_[i] == kSand) {
       const double Ai[6] = {A[0][i], A[1][i], A[2][i], A[3][i], A[4][i], A[5][i]};
@@ -195,10 +205,40 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
           sum.velocityGradient(mj / rhoj, 2.0 * dvx, 2.0 * dvy, 2.0 * dvz, gx, gy, gz);
           for (int c = 0; c < 6; ++c) Aij[c] += Si[c];
         }
-        // pressure_only walls are free-slip: they take no part in the velocity gradient, else
-        // a sand particle sliding past resting wall particles would build shear stress.
-        sum.momentum(mj, Aij, pi, gx, gy, gz);
+        // pressure_only and coulomb walls are free-slip: they take no part in the velocity
+        // gradient, else a sand particle sliding past resting wall particles would build
+        // shear stress.
+        if (coulomb_ && kind_[j] != kSand) {
+          wall.momentum(mj, Aij, pi, gx, gy, gz);
+          const double w = kernel.value(std::sqrt(r2));
+          wnx += w * wall_nx[j];
+          wny += w * wall_ny[j];
+          wnz += w * wall_nz[j];
+        } else {
+          sum.momentum(mj, Aij, pi, gx, gy, gz);
+        }
       });
+      if (coulomb_) {
+        // The walls push along their (kernel-averaged) normal only; what they would add
+        // along the wall is replaced by Coulomb friction, applied in advanceVelocity.
+        // Walls without stored normals (a hand-made particle set): the force's own direction.
+        double norm = std::sqrt(wnx * wnx + wny * wny + wnz * wnz);
+        if (!(norm > 0)) {
+          wnx = wall.ax, wny = wall.ay, wnz = wall.az;
+          norm = std::sqrt(wnx * wnx + wny * wny + wnz * wnz);
+        }
+        double push = 0;
+        if (norm > 0) {
+          wnx /= norm, wny /= norm, wnz /= norm;
+          const double fn = wall.ax * wnx + wall.ay * wny + wall.az * wnz;
+          sum.ax += fn * wnx;
+          sum.ay += fn * wny;
+          sum.az += fn * wnz;
+          push = fn;
+        }
+        d.push[i] = push;
+        d.nx[i] = wnx, d.ny[i] = wny, d.nz[i] = wnz;
+      }
       const Sym6 dev{s.s[0][i], s.s[1][i], s.s[2][i], s.s[3][i], s.s[4][i], s.s[5][i]};
       const Sym6 rate = jaumannRate(shear_modulus_, sum.L, dev);
       for (int c = 0; c < 6; ++c) d.ds[c][i] = rate[c];
@@ -210,6 +250,7 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
       // with summation density not even that; nothing to do far from sand.
       for (int c = 0; c < 6; ++c) d.ds[c][i] = 0.0;
       d.ax[i] = d.ay[i] = d.az[i] = 0.0;
+      if (coulomb_) d.push[i] = 0.0;
       if (!summation_) {
         // Walls far from sand have empty neighbour lists (sortParticles), so this is free.
         forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
@@ -317,9 +358,8 @@ void Solver::step() {
       half.x[i] = cur.x[i] + hdt * cur.vx[i];
       half.y[i] = cur.y[i] + hdt * cur.vy[i];
       half.z[i] = cur.z[i] + hdt * cur.vz[i];
-      half.vx[i] = cur.vx[i] + hdt * d0_.ax[i];
-      half.vy[i] = cur.vy[i] + hdt * d0_.ay[i];
-      half.vz[i] = cur.vz[i] + hdt * d0_.az[i];
+      half.vx[i] = cur.vx[i], half.vy[i] = cur.vy[i], half.vz[i] = cur.vz[i];
+      advanceVelocity(d0_, i, hdt, half.vx[i], half.vy[i], half.vz[i]);
       Sym6 dev;
       for (int c = 0; c < 6; ++c) dev[c] = cur.s[c][i] + hdt * d0_.ds[c][i];
       half.rho[i] = applyReturnMap(half.rho[i], dev);
@@ -340,30 +380,53 @@ void Solver::step() {
   phases_.forces += t4 - t3;
 
   // Corrector: advance t^n -> t^n+1 with the half-step derivatives.
-#pragma omp parallel for schedule(static)
+  const double* mass = particles_.f64(field::kMass).data();
+  double wall_normal_force = 0;
+#pragma omp parallel for schedule(static) reduction(+ : wall_normal_force)
   for (std::int64_t i = 0; i < n; ++i) {
     cur.rho[i] += dt * d1_.drho[i];
     if (kind_[i] != kSand) continue;
-    const double vhx = cur.vx[i] + hdt * d1_.ax[i];
-    const double vhy = cur.vy[i] + hdt * d1_.ay[i];
-    const double vhz = cur.vz[i] + hdt * d1_.az[i];
+    if (coulomb_) wall_normal_force += mass[i] * std::max(d1_.push[i], 0.0);
+    double vhx = cur.vx[i], vhy = cur.vy[i], vhz = cur.vz[i];
+    advanceVelocity(d1_, i, hdt, vhx, vhy, vhz);
     cur.x[i] += dt * vhx;
     cur.y[i] += dt * vhy;
     cur.z[i] += dt * vhz;
-    cur.vx[i] += dt * d1_.ax[i];
-    cur.vy[i] += dt * d1_.ay[i];
-    cur.vz[i] += dt * d1_.az[i];
+    advanceVelocity(d1_, i, dt, cur.vx[i], cur.vy[i], cur.vz[i]);
     Sym6 dev;
     for (int c = 0; c < 6; ++c) dev[c] = cur.s[c][i] + dt * d1_.ds[c][i];
     cur.rho[i] = applyReturnMap(cur.rho[i], dev);
     for (int c = 0; c < 6; ++c) cur.s[c][i] = dev[c];
   }
+  stats_.wall_normal_force = wall_normal_force;
   time_ += dt;
   ++step_;
   double t5 = now();
   phases_.integrate += t5 - t4;
   checkGuards();
   phases_.guards += now() - t5;
+}
+
+// Coulomb wall friction as a velocity-limited impulse (the usual frictional contact of DEM):
+// over dt the walls can take away at most mu_w * push * dt of the tangential velocity, and
+// never reverse it, so a particle that the other forces drive along the wall by less than
+// mu_w times its normal push stays stuck (static friction) and one driven harder slides with
+// the kinetic friction mu_w * push opposing its slip.
+void Solver::advanceVelocity(const Derivatives& d, std::int64_t i, double dt, double& vx,
+                             double& vy, double& vz) const {
+  vx += dt * d.ax[i];
+  vy += dt * d.ay[i];
+  vz += dt * d.az[i];
+  if (!coulomb_ || !(d.push[i] > 0.0)) return;
+  const double nx = d.nx[i], ny = d.ny[i], nz = d.nz[i];
+  const double vn = vx * nx + vy * ny + vz * nz;
+  const double tx = vx - vn * nx, ty = vy - vn * ny, tz = vz - vn * nz;
+  const double slip = std::sqrt(tx * tx + ty * ty + tz * tz);
+  const double taken = wall_friction_ * d.push[i] * dt;
+  const double keep = slip > taken ? 1.0 - taken / slip : 0.0;
+  vx = vn * nx + keep * tx;
+  vy = vn * ny + keep * ty;
+  vz = vn * nz + keep * tz;
 }
 
 // Summed density falls short of rho0 at every free surface by design, so there only an

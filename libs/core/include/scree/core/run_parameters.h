@@ -53,8 +53,13 @@ struct RunParameters {
   //   no_slip        the wall also carries the adjacent sand particle's deviatoric stress
   //                  (stress mirror) and the velocity gradient sees v_wall = -v_i (no slip):
   //                  a rough wall whose friction is capped by the sand's own yield surface
-  //                  (after SPHinXsys and Chrono CRM).
+  //                  (after SPHinXsys and Chrono CRM);
+  //   coulomb        walls push along their normal only, and resist sliding by Coulomb
+  //                  friction: the tangential wall force on a sand particle is at most
+  //                  tan(wall_friction_angle) times the normal one, whatever the sand's own
+  //                  stress (so a sheet on the tension cut still feels its base).
   std::string boundary_model = "no_slip";
+  double wall_friction_angle = -1;  // [rad]; negative: the material's friction angle
 
   // Where each particle's density comes from (SPEC section 6):
   //   summation   rho_i = sum_j m_j W_ij over sand and walls, from the positions, every

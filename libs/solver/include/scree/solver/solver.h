@@ -30,6 +30,9 @@ struct StepStats {
   double max_acceleration = 0;  // sand, m/s^2
   double kinetic_energy = 0;    // sand, J
   std::uint64_t pairs = 0;      // neighbour pairs inside the support, per force pass
+  // coulomb walls: the sum over sand of the walls' normal push (the normal load the friction
+  // acts on), in the step's second force pass, N; zero for other wall models.
+  double wall_normal_force = 0;
 };
 
 class Solver {
@@ -62,7 +65,13 @@ class Solver {
   struct Derivatives {
     std::vector<double> ax, ay, az, drho;
     std::array<std::vector<double>, 6> ds;
+    // Coulomb walls only (else empty): the walls' normal push on a sand particle per unit
+    // mass (>= 0) and the unit wall normal it acts along, for the friction in slide().
+    std::vector<double> push, nx, ny, nz;
   };
+  // Velocity v + dt a of sand particle i, less the Coulomb wall friction over dt.
+  void advanceVelocity(const Derivatives& d, std::int64_t i, double dt, double& vx, double& vy,
+                       double& vz) const;
   void sortParticles();  // also rebuilds the neighbour lists
   template <class F>
   void forEachNeighbour(std::uint32_t k, F&& f) const {
@@ -94,7 +103,9 @@ class Solver {
   std::array<std::vector<double>, 6> hs_;
   Derivatives d0_, d1_;
   std::array<std::vector<double>, 6> stress_over_rho2_;
-  bool summation_ = true;  // density_model == "summation"
+  bool summation_ = true;     // density_model == "summation"
+  bool coulomb_ = false;      // boundary_model == "coulomb"
+  double wall_friction_ = 0;  // tan of the wall friction angle
   double time_ = 0;
   long step_ = 0;
   StepStats stats_;
