@@ -18,18 +18,24 @@ pressure:
   factor: 50
 
 density:
-  model: summation       # rho = sum m W from the positions (the default); `continuity` is the seed's
+  model: continuity      # the seed's integrated d rho/dt; summation's free-surface deficit left
+                         # the pile's top layers without pressure, hence without friction
+  lift_on_tension: true  # a tension cut resets the density to the apex's (Bui et al. 2008)
 
 boundary:
-  model: no_slip         # the floor carries the sand's shear stress (stress mirror, no slip)
+  model: coulomb         # the floor pushes along its normal and resists sliding by Coulomb
+  friction_angle: 20 deg # friction, whatever the sand's own stress. The base's friction angle
+                         # is not in our sources (shared/); 20 deg, a base smoother than the
+                         # sand's own 30 deg, is our choice. The runout depends on it: see the
+                         # measured sensitivity in cases/column_collapse_a0.9/README.md
 
 kernel:
   name: cubic_spline
   h_over_dp: 1.2
 
 viscosity:
-  alpha: 0.1             # soil-SPH practice (SPEC section 6); the seed's alpha = beta = 1 shortens runout
-  beta: 0
+  alpha: 1               # the seed's; with integrated density alpha 0.1 leaves the pile ringing
+  beta: 1                # (not at rest at 0.5 s) and runs 12-16 % short at dp 10 mm
 
 time:
   integrator: predictor_corrector
