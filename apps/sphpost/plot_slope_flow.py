@@ -2,11 +2,14 @@
 # SPDX-License-Identifier: Apache-2.0
 """Charts of a granular flow on a slope, drawn from what sphpost wrote.
 
-Reads OUTDIR/report.json, front.csv, height_map.csv and the section_*.csv files it lists, and
-writes OUTDIR/front.png (front position along the slope against time), height_map.png (the
-deposit height normal to the slope on the slope plane, with the regions' outlines and the
-obstacles' footprints) and, when there are cross-sections, sections.png. Runs by hand too:
-/usr/bin/python3 plot_slope_flow.py OUTDIR
+Reads OUTDIR/report.json, front.csv, height_map.csv, the section_*.csv files it lists,
+views.csv and obstacles.csv, and writes OUTDIR/front.png (front position along the slope
+against time), height_map.png (the deposit height normal to the slope on the slope plane,
+with the regions' outlines and the obstacles' footprints), when there are cross-sections
+sections.png, when views.csv exists views.png (the sand seen from above the slope at a few
+times, coloured by speed, the obstacles grey) and when obstacles.csv exists forces.png (the
+force on each obstacle and its peak pressure against time, the peak marked). Runs by hand
+too: /usr/bin/python3 plot_slope_flow.py OUTDIR
 
 Exit status 3 when matplotlib cannot be imported (sphpost turns that into a warning).
 """
@@ -118,7 +121,109 @@ def main():
         fig.tight_layout()
         fig.savefig(os.path.join(args.outdir, "sections.png"), dpi=120)
         plt.close(fig)
+    views = os.path.join(args.outdir, "views.csv")
+    if os.path.exists(views):
+        draw_views(plt, np, report, read_rows(views), os.path.join(args.outdir, "views.png"))
+    obstacles = os.path.join(args.outdir, "obstacles.csv")
+    if os.path.exists(obstacles):
+        draw_forces(plt, report, read_rows(obstacles), os.path.join(args.outdir, "forces.png"))
     return 0
+
+
+def draw_views(plt, np, report, rows, path):
+    """The sand of each kept frame on the slope plane (s, t), coloured by speed on one scale."""
+    case = report.get("case_name", "")
+    times = sorted({number(r["time_s"]) for r in rows})
+    s = np.array([number(r["s_m"]) for r in rows])
+    t = np.array([number(r["t_m"]) for r in rows])
+    h = np.array([number(r["h_m"]) for r in rows])
+    speed = np.array([number(r["speed_m_s"]) for r in rows])
+    time = np.array([number(r["time_s"]) for r in rows])
+    sand = np.array([r["particle"] == "sand" for r in rows])
+    dp = report.get("particle_spacing_m") or 0.01
+    pad = 2 * dp
+    box = [s.min() - pad, s.max() + pad, t.min() - pad, t.max() + pad]
+    top = float(speed[sand].max()) if sand.any() else 1.0
+    cols = 2 if len(times) > 1 else 1
+    rows_n = (len(times) + cols - 1) // cols
+    width = 11.0 if cols == 2 else 6.4
+    aspect = (box[3] - box[2]) / max(box[1] - box[0], 1e-12)
+    fig, axes = plt.subplots(rows_n, cols, figsize=(width, 0.6 + rows_n * width / cols *
+                                                    min(max(aspect, 0.25), 1.5) + 0.6),
+                             squeeze=False, sharex=True, sharey=True)
+    # A marker about one particle wide: points per metre of the axis, squared.
+    per_m = 72 * (width / cols * 0.8) / max(box[1] - box[0], 1e-12)
+    size = max((dp * per_m) ** 2, 0.5)
+    image = None
+    for k, at in enumerate(times):
+        ax = axes[k // cols][k % cols]
+        here = time == at
+        walls = here & ~sand
+        if walls.any():
+            ax.scatter(s[walls], t[walls], s=size, c="0.55", marker="s", linewidths=0)
+        grains = here & sand
+        order = np.argsort(h[grains])  # the top of the flow drawn last, as seen from above
+        image = ax.scatter(s[grains][order], t[grains][order], s=size, c=speed[grains][order],
+                           cmap="plasma", vmin=0, vmax=top, linewidths=0)
+        ax.set_title(f"t = {at:.3g} s", fontsize=9)
+        ax.set_xlim(box[0], box[1])
+        ax.set_ylim(box[2], box[3])
+        ax.set_aspect("equal")
+        ax.grid(alpha=0.2)
+    for k in range(len(times), rows_n * cols):
+        axes[k // cols][k % cols].set_visible(False)
+    for ax in axes[-1]:
+        ax.set_xlabel("s, downslope (m)")
+    for row in axes:
+        row[0].set_ylabel("t, across (m)")
+    fig.suptitle(f"{case}: sand from above, coloured by speed (obstacles grey)", fontsize=10)
+    if image is not None:
+        fig.colorbar(image, ax=axes, label="speed (m/s)", shrink=0.8)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def draw_forces(plt, report, rows, path):
+    """Force on each obstacle and its peak pressure against time, the peak pressure marked."""
+    case = report.get("case_name", "")
+    names = []
+    for r in rows:
+        if r["obstacle"] not in names:
+            names.append(r["obstacle"])
+    fig, (top, bottom) = plt.subplots(2, 1, figsize=(6.4, 6.0), sharex=True)
+    forces = False
+    for k, name in enumerate(names):
+        mine = [r for r in rows if r["obstacle"] == name]
+        t = [number(r["time_s"]) for r in mine]
+        down = [number(r["force_downslope_N"]) for r in mine]
+        normal = [number(r["force_normal_N"]) for r in mine]
+        if any(x == x for x in down):  # not all NaN: the force was computed
+            forces = True
+            top.plot(t, down, "-", color=f"C{k}", label=f"{name}: downslope")
+            top.plot(t, normal, "--", color=f"C{k}", label=f"{name}: normal to the slope")
+        p = [number(r["peak_pressure_Pa"]) for r in mine]
+        bottom.plot(t, p, "o-", ms=3, color=f"C{k}", label=name)
+        valid = [(v, x) for v, x in zip(p, t) if v == v]
+        if valid:
+            peak, when = max(valid)
+            bottom.plot([when], [peak], "v", ms=9, color="k")
+            bottom.annotate(f"peak {peak:.4g} Pa at t = {when:.3g} s", (when, peak),
+                            textcoords="offset points", xytext=(6, -12), fontsize=8)
+    if forces:
+        top.legend(fontsize=8)
+        top.set_ylabel("force estimate (N)")
+    else:
+        top.text(0.5, 0.5, "force not computed: no wall normals\n(sphpost --scene-file)",
+                 ha="center", va="center", transform=top.transAxes)
+    top.set_title(f"{case}: force on the obstacles (an upper bound, README)")
+    top.grid(alpha=0.3)
+    bottom.set_ylabel("peak pressure on the obstacle (Pa)")
+    bottom.set_xlabel("time (s)")
+    bottom.legend(fontsize=8)
+    bottom.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
 
 
 if __name__ == "__main__":
