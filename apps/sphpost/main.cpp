@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "scree/core/error.h"
 #include "scree/core/log.h"
@@ -34,6 +35,7 @@ Column collapse: reads FRAMES/frame_NNNNN.h5 (all from one case) and writes into
   profile.csv  radius_m, height_m: the final deposit, azimuthally, on annuli of width dp
   front.png, profile.png   charts (plot_column_collapse.py with /usr/bin/python3, matplotlib)
   report.json  every metric, its reference and relative error (schema_version 1)
+  report.md, report.html   one page: the key metrics (as in report.json) and the charts
 
 Definitions (sand particles only; dp = particle spacing; each particle fills a cell of dp):
   axis       vertical line through the first frame's sand centre of mass (x, y)
@@ -56,12 +58,17 @@ Slope flow (keys post: and regions: of the case, or of --post FILE; README.md "s
   section_NAME.csv  t_m, height_m across the slope at s = post.sections[].at
   obstacles.csv   per frame and obstacle: vacuum, stand-off, upstream flow, force estimate
                   (wall normals from --scene-file, default FRAMES/../scene.h5)
-  front.png, height_map.png, sections.png   charts (plot_slope_flow.py)
+  views.csv       the sand (and obstacles) of the frames shown from above (--view-times)
+  front.png, height_map.png, sections.png, views.png (sand from above coloured by speed,
+                  obstacles grey), forces.png (force and peak pressure per obstacle)
+                  charts (plot_slope_flow.py)
+  report.md, report.html   one page: the key metrics (as in report.json) and the charts
   report.json     runout_m, stop_time_s, deposit_max_height_m, NAME_mass_kg,
                   efficiency_percent, obstacles[...], each with its definition
   s = distance downslope from post.origin along post.flow_direction; front = s holding
   99.5 % of the sand mass (to s + dp/2); height = max distance above the slope plane + dp/2
-  per cell of post.height_grid (default 2 dp).
+  per cell of post.height_grid (default 2 dp); with post.surface (points down the flow) the
+  distance above that kinked profile, normal to the local piece.
 
 Exit status: 0 done, 1 bad command line, 2 an error (no frames, an unreadable frame,
 frames of different cases, a malformed post: or regions: key, a region outside the domain).)";
@@ -82,6 +89,7 @@ int main(int argc, char** argv) {
   std::string scene = "auto";
   std::string post_file;
   std::string scene_file;
+  std::vector<double> view_times;
   bool no_plots = false;
   bool quiet = false;
   app.add_option("FRAMES", frames, "frames folder written by sphrun")->capture_default_str();
@@ -99,6 +107,11 @@ int main(int argc, char** argv) {
   app.add_option("--scene-file", scene_file,
                  "sphprep's scene.h5 of the run, for the wall normals the frames do not store "
                  "(the force on the obstacles); default FRAMES/../scene.h5 when it exists");
+  app.add_option("--view-times", view_times,
+                 "slope flow: times (s, comma separated) of the frames shown from above "
+                 "(views.csv, views.png), each the nearest frame; default four frames evenly "
+                 "spaced from the first to the last")
+      ->delimiter(',');
   app.add_flag("--no-plots", no_plots, "write CSV and JSON only, do not run the plot script");
   app.add_flag("-q,--quiet", quiet, "print warnings and errors only");
   try {
@@ -129,7 +142,7 @@ int main(int argc, char** argv) {
         if (!ec && fs::is_regular_file(guess, ec)) scene_file = guess.string();
       }
       const scree::post::SlopeFlowResult result =
-          scree::post::analyseSlopeFlow(frames, post_file, progress, scene_file);
+          scree::post::analyseSlopeFlow(frames, post_file, progress, scene_file, view_times);
       if (!quiet) scree::log::endProgress();
       std::string script;
       if (!no_plots) script = (executableFolder() / kSlopePlotScript).string();

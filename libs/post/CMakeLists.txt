@@ -13,8 +13,10 @@ add_library(scree_post
   src/obstacle.cpp
   src/profile.cpp
   src/report.cpp
+  src/report_page.cpp
   src/sand.cpp
   src/slope_flow.cpp
+  src/slope_surface.cpp
   src/slope_report.cpp
   src/slope_setup.cpp
 )

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "page_check.h"
 #include "scree/core/error.h"
 #include "scree/io/files.h"
 #include "scree/post/charts.h"
@@ -58,7 +59,8 @@ TEST_F(Pipeline, TwoFramesGiveTheReportCsvAndJson) {
   EXPECT_EQ(r.frames, 2u);
   EXPECT_EQ(r.case_name, "column_collapse_a09");
   const WrittenReport w = writeColumnCollapseReport(r, out().string(), "");
-  EXPECT_EQ(w.files, (std::vector<std::string>{"front.csv", "profile.csv", "report.json"}));
+  EXPECT_EQ(w.files, (std::vector<std::string>{"front.csv", "profile.csv", "report.md",
+                                               "report.html", "report.json"}));
   // Two frames cannot confirm a stop: the report says the front may still be moving.
   ASSERT_EQ(w.warnings.size(), 1u);
   EXPECT_NE(w.warnings[0].find("still moving"), std::string::npos);
@@ -87,6 +89,15 @@ TEST_F(Pipeline, TwoFramesGiveTheReportCsvAndJson) {
   const std::string profile = readText(out() / "profile.csv");
   EXPECT_EQ(profile.substr(0, profile.find('\n')), "radius_m,height_m");
 
+  // The page shows the metrics of report.json, with the same numbers.
+  const std::vector<std::string> keys = checkPageAgainstReport(readText(out() / "report.md"), j);
+  for (const char* key : {"runout_m", "runout_reference_m", "runout_relative_error",
+                          "deposit_height_m", "stop_time_s", "aspect_ratio"})
+    EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
+  const std::string html = readText(out() / "report.html");
+  EXPECT_NE(html.find("<td><code>runout_m</code></td>"), std::string::npos);
+  EXPECT_NE(html.find("still moving"), std::string::npos);  // the warning is on the page
+
   const std::string summary = summaryText(r);
   EXPECT_NE(summary.find("runout_m"), std::string::npos) << summary;
   EXPECT_NE(summary.find("Lube et al. 2004"), std::string::npos) << summary;
@@ -112,7 +123,13 @@ TEST_F(Pipeline, MissingPythonOrScriptIsAWarningAndTheDataIsStillWritten) {
   std::ofstream(script) << "# stands in for the plot script\n";
   w = writeColumnCollapseReport(r, out().string(), script.string(), fake.string());
   EXPECT_NE(w.warnings[0].find("matplotlib is not installed"), std::string::npos) << w.warnings[0];
-  EXPECT_EQ(w.files, (std::vector<std::string>{"front.csv", "profile.csv", "report.json"}));
+  EXPECT_EQ(w.files, (std::vector<std::string>{"front.csv", "profile.csv", "report.md",
+                                               "report.html", "report.json"}));
+  // The page is there without pictures, and says why.
+  const std::string page = readText(out() / "report.md");
+  EXPECT_NE(page.find("matplotlib is not installed"), std::string::npos) << page;
+  EXPECT_NE(page.find("None drawn"), std::string::npos) << page;
+  checkPageAgainstReport(page, nlohmann::json::parse(readText(out() / "report.json")));
 }
 
 TEST_F(Pipeline, ThePlotScriptDrawsBothCharts) {
@@ -122,10 +139,16 @@ TEST_F(Pipeline, ThePlotScriptDrawsBothCharts) {
   writeTwoFrames();
   const ColumnCollapseResult r = analyseColumnCollapse(frames().string());
   const WrittenReport w = writeColumnCollapseReport(r, out().string(), SCREE_PLOT_SCRIPT);
-  EXPECT_EQ(w.files, (std::vector<std::string>{"front.csv", "profile.csv", "front.png",
-                                               "profile.png", "report.json"}));
-  EXPECT_GT(fs::file_size(out() / "front.png"), 1000u);
-  EXPECT_GT(fs::file_size(out() / "profile.png"), 1000u);
+  EXPECT_EQ(w.files,
+            (std::vector<std::string>{"front.csv", "profile.csv", "front.png", "profile.png",
+                                      "report.md", "report.html", "report.json"}));
+  for (const char* png : {"front.png", "profile.png"}) {
+    EXPECT_GT(fs::file_size(out() / png), 1000u);
+    EXPECT_EQ(readText(out() / png).substr(0, 8), "\x89PNG\r\n\x1a\n") << png;
+    EXPECT_NE(readText(out() / "report.html").find("<img src=\"" + std::string(png) + "\""),
+              std::string::npos);
+    EXPECT_NE(readText(out() / "report.md").find("](" + std::string(png) + ")"), std::string::npos);
+  }
 }
 
 TEST_F(Pipeline, FramesOfDifferentCasesAreAnErrorNamingBothFiles) {

@@ -11,6 +11,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "page_check.h"
 #include "scree/core/error.h"
 #include "scree/io/files.h"
 #include "scree/post/frames.h"
@@ -79,7 +80,8 @@ TEST_F(SlopePipeline, ReportJsonAndCsvHoldTheMetrics) {
   const SlopeFlowResult r = analyseSlopeFlow(frames().string(), "", {}, scene().string());
   const WrittenReport w = writeSlopeFlowReport(r, out().string(), "");
   EXPECT_EQ(w.files, (std::vector<std::string>{"front.csv", "height_map.csv", "section_x_0.255.csv",
-                                               "obstacles.csv", "report.json"}));
+                                               "obstacles.csv", "views.csv", "report.md",
+                                               "report.html", "report.json"}));
   EXPECT_TRUE(w.warnings.empty());
   const auto j = nlohmann::json::parse(readText(out() / "report.json"));
   EXPECT_EQ(j["scene"], "slope_flow");
@@ -128,6 +130,37 @@ TEST_F(SlopePipeline, ReportJsonAndCsvHoldTheMetrics) {
   const std::string obstacles = readText(out() / "obstacles.csv");
   EXPECT_EQ(std::count(obstacles.begin(), obstacles.end(), '\n'), 4);
   EXPECT_NE(slopeSummaryText(r).find("efficiency_percent"), std::string::npos);
+
+  // Views: 3 frames, so all three (four asked, evenly spaced), each with its sand and block.
+  ASSERT_EQ(r.views.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.views[1].time, 0.5);
+  const SlopeSheet g;
+  EXPECT_EQ(r.views[2].sand.size(), static_cast<std::size_t>(g.sandIn(0, g.ni)));
+  EXPECT_EQ(r.views[2].obstacles.size(),
+            static_cast<std::size_t>(g.block_n * g.block_n * g.block_k));
+  const std::string views = readText(out() / "views.csv");
+  EXPECT_EQ(views.substr(0, views.find('\n')), "time_s,s_m,t_m,h_m,speed_m_s,particle");
+  EXPECT_EQ(std::count(views.begin(), views.end(), '\n'),
+            1 + 3 * (g.sandIn(0, g.ni) + g.block_n * g.block_n * g.block_k));
+  EXPECT_NE(views.find(",block\n"), std::string::npos);
+
+  // The page: every metric with the number of report.json, the areas, efficiency and the
+  // obstacle's force and pressure among them.
+  const std::vector<std::string> keys = checkPageAgainstReport(readText(out() / "report.md"), j);
+  for (const char* key :
+       {"runout_m", "stop_time_s", "deposit_max_height_m", "area1_mass_kg", "area2_mass_kg",
+        "efficiency_percent", "regions.1.mass_percent", "obstacles.0.peak_force_N",
+        "obstacles.0.peak_pressure_Pa", "obstacles.0.vacuum_area_m2", "obstacles.0.standoff_m",
+        "obstacles.0.froude_number", "runout_scaled"})
+    EXPECT_NE(std::find(keys.begin(), keys.end(), key), keys.end()) << key;
+}
+
+TEST_F(SlopePipeline, ViewTimesPickTheNearestFrames) {
+  writeFrames();
+  const SlopeFlowResult r = analyseSlopeFlow(frames().string(), "", {}, "", {0.1, 0.65, 0.69});
+  ASSERT_EQ(r.views.size(), 2u);  // 0.65 and 0.69 both pick the frame at 0.7 s
+  EXPECT_DOUBLE_EQ(r.views[0].time, 0.0);
+  EXPECT_DOUBLE_EQ(r.views[1].time, 0.7);
 }
 
 TEST_F(SlopePipeline, WithoutTheSceneThereIsNoForceAndASceneOfAnotherCaseIsAnError) {
@@ -158,10 +191,34 @@ TEST_F(SlopePipeline, ThePlotScriptDrawsTheCharts) {
   const WrittenReport w = writeSlopeFlowReport(analyseSlopeFlow(frames().string()), out().string(),
                                                SCREE_SLOPE_PLOT_SCRIPT);
   EXPECT_TRUE(w.warnings.empty()) << w.warnings[0];
-  for (const char* png : {"front.png", "height_map.png", "sections.png"}) {
+  const std::string html = readText(out() / "report.html");
+  for (const char* png :
+       {"front.png", "height_map.png", "sections.png", "views.png", "forces.png"}) {
     EXPECT_NE(std::find(w.files.begin(), w.files.end(), png), w.files.end()) << png;
-    EXPECT_GT(fs::file_size(out() / png), 1000u) << png;
+    EXPECT_GT(fs::file_size(out() / png), 10000u) << png;  // a drawn chart, not an empty canvas
+    EXPECT_EQ(readText(out() / png).substr(0, 8), "\x89PNG\r\n\x1a\n") << png;
+    EXPECT_NE(html.find("<img src=\"" + std::string(png) + "\""), std::string::npos) << png;
   }
+}
+
+TEST_F(SlopePipeline, WithoutMatplotlibTheMetricsAndThePageAreWrittenWithAWarning) {
+  writeFrames();
+  // An interpreter without matplotlib: the script exits with kPlotScriptNoMatplotlib.
+  const fs::path fake = dir_ / "python3";
+  std::ofstream(fake) << "#!/bin/sh\nexit 3\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  const WrittenReport w = writeSlopeFlowReport(analyseSlopeFlow(frames().string()), out().string(),
+                                               SCREE_SLOPE_PLOT_SCRIPT, fake.string());
+  ASSERT_EQ(w.warnings.size(), 1u);
+  EXPECT_NE(w.warnings[0].find("matplotlib is not installed"), std::string::npos) << w.warnings[0];
+  EXPECT_EQ(std::count_if(w.files.begin(), w.files.end(),
+                          [](const std::string& f) { return f.ends_with(".png"); }),
+            0);
+  const auto j = nlohmann::json::parse(readText(out() / "report.json"));
+  EXPECT_NEAR(j["efficiency_percent"].get<double>(), 4.704 / 6.304 * 100, 1e-9);
+  const std::string page = readText(out() / "report.md");
+  EXPECT_NE(page.find("matplotlib is not installed"), std::string::npos);
+  checkPageAgainstReport(page, j);
 }
 
 TEST_F(SlopePipeline, APostFileReplacesTheCaseSectionsItHolds) {

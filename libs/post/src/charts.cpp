@@ -57,7 +57,7 @@ ChartOutcome drawColumnCollapseCharts(const ColumnCollapseResult& r, const std::
        number(r.runout_reference), "--height-reference", number(r.deposit_height_reference),
        "--stop-time-reference", number(r.stop_time_reference)},
       outdir, {"front.png", "profile.png"},
-      "; front.csv, profile.csv and report.json are written all the same");
+      "; front.csv, profile.csv, report.json and the report page are written all the same");
 }
 
 ChartOutcome runPlotScript(const std::string& script, const std::string& python,

@@ -61,14 +61,17 @@ std::string detectScene(const std::string& folder) {
 }
 
 SlopeFlowResult analyseSlopeFlow(const std::string& folder, const std::string& post_file,
-                                 const Progress& progress, const std::string& scene_file) {
+                                 const Progress& progress, const std::string& scene_file,
+                                 const std::vector<double>& view_times) {
   std::optional<SlopeFlowAnalysis> analysis;
+  const std::size_t frames_total = io::listFrames(folder).size();
   forEachFrame(
       folder,
       [&](const std::string& path, const io::Frame& frame) {
         // The setup needs the run parameters (gravity, walls, domain): the first frame's.
         if (!analysis) {
           analysis.emplace(readSlopeSetup(frame.params, post_file));
+          analysis->setViews(view_times, frames_total);
           if (!scene_file.empty()) {
             const io::Scene scene = io::readScene(scene_file);
             if (scene.params.case_hash != frame.params.case_hash)

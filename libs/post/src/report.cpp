@@ -9,6 +9,7 @@
 #include "scree/io/atomic_file.h"
 #include "scree/post/charts.h"
 #include "scree/post/lube2004.h"
+#include "scree/post/report_page.h"
 
 namespace scree::post {
 namespace {
@@ -137,8 +138,10 @@ WrittenReport writeColumnCollapseReport(const ColumnCollapseResult& r, const std
   };
   write(kFrontCsv, frontCsv(r));
   write(kProfileCsv, profileCsv(r));
+  std::vector<std::string> images;
   if (!plot_script.empty()) {
     ChartOutcome charts = drawColumnCollapseCharts(r, outdir, plot_script, python);
+    images = charts.files;
     out.files.insert(out.files.end(), charts.files.begin(), charts.files.end());
     if (!charts.warning.empty()) out.warnings.push_back(charts.warning);
   }
@@ -146,8 +149,13 @@ WrittenReport writeColumnCollapseReport(const ColumnCollapseResult& r, const std
     out.warnings.push_back(
         "the front was still moving at the last frame (t = " + format("%.4g", r.front.back().time) +
         " s): runout and stop time are lower bounds; run longer");
-  out.files.emplace_back(kReportJson);
-  io::writeTextAtomically((fs::path(outdir) / kReportJson).string(), reportJson(r, out.files));
+  out.files.insert(out.files.end(), {kReportMarkdown, kReportHtml, kReportJson});
+  const std::string json = reportJson(r, out.files);
+  io::writeTextAtomically((fs::path(outdir) / kReportMarkdown).string(),
+                          reportMarkdown(json, images, out.warnings));
+  io::writeTextAtomically((fs::path(outdir) / kReportHtml).string(),
+                          reportHtml(json, images, out.warnings));
+  io::writeTextAtomically((fs::path(outdir) / kReportJson).string(), json);
   return out;
 }
 

@@ -14,11 +14,13 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::vector<SlopePoint> sandInSlopeFrame(const SandPoints& sand, const SlopeBasis& b) {
+// h is the height above post.surface where the case gives one, normal to the local surface.
+std::vector<SlopePoint> sandInSlopeFrame(const SandPoints& sand, const SlopeSetup& setup) {
   std::vector<SlopePoint> out(sand.size());
   for (std::size_t i = 0; i < sand.size(); ++i) {
-    const Vec3 l = b.local({sand.x[i], sand.y[i], sand.z[i]});
-    out[i] = {l[0], l[1], l[2], sand.mass[i], sand.speed[i], -1};
+    const Vec3 l = setup.basis.local({sand.x[i], sand.y[i], sand.z[i]});
+    const double h = heightAboveSurface(setup.surface, l[0], l[2]);
+    out[i] = {l[0], l[1], h, sand.mass[i], sand.speed[i], -1};
   }
   return out;
 }
@@ -93,7 +95,7 @@ void SlopeFlowAnalysis::addFrame(double time, const RunParameters& params,
                 ": the particles have no 'wall_id' field, which the obstacle metrics "
                 "(post.obstacles) need");
 
-  std::vector<SlopePoint> local = sandInSlopeFrame(sand, setup_.basis);
+  std::vector<SlopePoint> local = sandInSlopeFrame(sand, setup_);
   SlopeFrontSample f;
   f.time = time;
   f.front = frontOf(local, dp, false, params_.rest_speed);
@@ -169,6 +171,14 @@ void SlopeFlowAnalysis::addFrame(double time, const RunParameters& params,
       }
     }
   }
+  const std::size_t index = front_.size() - 1;
+  for (ViewRequest& v : views_) {
+    const bool take = v.by_time ? !v.kept || std::abs(time - v.time) < v.gap : index == v.index;
+    if (!take) continue;
+    v.kept = true;
+    v.gap = std::abs(time - v.time);
+    v.snapshot = {time, local, walls};
+  }
   last_ = std::move(sand);
   last_sand_ = std::move(local);
   last_obstacles_ = std::move(walls);
@@ -186,6 +196,24 @@ void SlopeFlowAnalysis::setWallNormals(const ParticleSet& scene, const std::stri
       scene_normals_[id[i]] = {scene.f64(field::kNormal, 0)[i], scene.f64(field::kNormal, 1)[i],
                                scene.f64(field::kNormal, 2)[i]};
   normals_source_ = "scene file " + source;
+}
+
+void SlopeFlowAnalysis::setViews(const std::vector<double>& times, std::size_t frames_total) {
+  views_.clear();
+  for (double t : times) {
+    ViewRequest v;
+    v.by_time = true;
+    v.time = t;
+    views_.push_back(v);
+  }
+  if (!times.empty() || frames_total == 0) return;
+  const std::size_t n = std::min(kDefaultViews, frames_total);
+  for (std::size_t k = 0; k < n; ++k) {
+    ViewRequest v;
+    // Rounded to the nearest frame; n <= frames_total keeps them distinct.
+    v.index = n == 1 ? frames_total - 1 : (k * (frames_total - 1) + (n - 1) / 2) / (n - 1);
+    views_.push_back(v);
+  }
 }
 
 SlopeFlowResult SlopeFlowAnalysis::finish() const {
@@ -233,6 +261,12 @@ SlopeFlowResult SlopeFlowAnalysis::finish() const {
   }
   r.efficiency_percent = r.total_mass > 0 ? (a1 + a2) / r.total_mass * 100 : kNaN;
 
+  for (const ViewRequest& v : views_)
+    if (v.kept && std::none_of(r.views.begin(), r.views.end(),
+                               [&](const ViewSnapshot& w) { return w.time == v.snapshot.time; }))
+      r.views.push_back(v.snapshot);
+  std::sort(r.views.begin(), r.views.end(),
+            [](const ViewSnapshot& a, const ViewSnapshot& b) { return a.time < b.time; });
   r.obstacles = obstacles_;
   for (ObstacleResult& o : r.obstacles) {
     o.snapshot = o.series.size() - 1;

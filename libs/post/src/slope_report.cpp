@@ -10,6 +10,7 @@
 #include "scree/io/atomic_file.h"
 #include "scree/post/charts.h"
 #include "scree/post/front.h"
+#include "scree/post/report_page.h"
 
 namespace scree::post {
 namespace {
@@ -109,7 +110,8 @@ std::string heightMapCsv(const SlopeFlowResult& r) {
   for (std::size_t i = 0; i < m.ni; ++i)
     for (std::size_t j = 0; j < m.nj; ++j) {
       const std::size_t c = m.at(i, j);
-      const Vec3 w = r.setup.basis.world(m.sCentre(i), m.tCentre(j), 0);
+      const Vec3 w = r.setup.basis.world(m.sCentre(i), m.tCentre(j),
+                                         surfaceLevel(r.setup.surface, m.sCentre(i)));
       std::string wall;
       for (const ObstacleResult& o : r.obstacles)
         if (o.wall == m.wall[c]) wall = o.name;
@@ -156,6 +158,27 @@ std::string obstaclesCsv(const SlopeFlowResult& r) {
   return s;
 }
 
+std::string viewsCsv(const SlopeFlowResult& r) {
+  std::string s = "time_s,s_m,t_m,h_m,speed_m_s,particle\n";
+  char buf[160];
+  for (const ViewSnapshot& v : r.views) {
+    // 6 digits: a picture's worth (micrometres), and a file a third the size.
+    for (const SlopePoint& p : v.sand) {
+      std::snprintf(buf, sizeof buf, "%.10g,%.6g,%.6g,%.6g,%.6g,sand\n", v.time, p.s, p.t, p.h,
+                    p.speed);
+      s += buf;
+    }
+    for (const SlopePoint& p : v.obstacles) {
+      std::string name;
+      for (const ObstacleResult& o : r.obstacles)
+        if (o.wall == p.wall) name = o.name;
+      std::snprintf(buf, sizeof buf, "%.10g,%.6g,%.6g,%.6g,0,", v.time, p.s, p.t, p.h);
+      s += buf + name + "\n";
+    }
+  }
+  return s;
+}
+
 std::string slopeReportJson(const SlopeFlowResult& r, const std::vector<std::string>& files) {
   const Scales k = scales(r);
   const SlopeSetup& st = r.setup;
@@ -192,6 +215,9 @@ std::string slopeReportJson(const SlopeFlowResult& r, const std::vector<std::str
   j["final_at_rest"] = r.final_max_speed < r.rest_speed;
   j["height_map_definition"] = kHeightMapDefinition;
   j["height_grid_m"] = jnum(st.cell);
+  Json surface = Json::array();
+  for (const auto& p : st.surface) surface.push_back({p[0], p[1]});
+  j["surface_sh_m"] = surface;
   j["deposit_max_height_m"] = jnum(r.deposit_max_height);
   j["section_definition"] = kSectionDefinition;
   Json sections = Json::array();
@@ -325,15 +351,21 @@ WrittenReport writeSlopeFlowReport(const SlopeFlowResult& r, const std::string& 
   for (const SectionResult& s : r.sections)
     write(sectionFileName(s.section.name), sectionCsv(r, s));
   if (!r.obstacles.empty()) write(kObstaclesCsv, obstaclesCsv(r));
+  if (!r.views.empty()) write(kViewsCsv, viewsCsv(r));
+  std::vector<std::string> images;
   if (!plot_script.empty()) {
     // The script reads report.json: write it first, then again with the images listed.
     std::vector<std::string> listed = out.files;
     listed.emplace_back(kReportJson);
     io::writeTextAtomically((fs::path(outdir) / kReportJson).string(), slopeReportJson(r, listed));
-    std::vector<std::string> images = {"front.png", "height_map.png"};
-    if (!r.sections.empty()) images.emplace_back("sections.png");
-    ChartOutcome charts = runPlotScript(plot_script, python, {outdir}, outdir, images,
-                                        "; the CSV files and report.json are written all the same");
+    std::vector<std::string> wanted = {"front.png", "height_map.png"};
+    if (!r.sections.empty()) wanted.emplace_back("sections.png");
+    if (!r.views.empty()) wanted.emplace_back("views.png");
+    if (!r.obstacles.empty()) wanted.emplace_back("forces.png");
+    ChartOutcome charts =
+        runPlotScript(plot_script, python, {outdir}, outdir, wanted,
+                      "; the CSV files, report.json and the report page are written all the same");
+    images = charts.files;
     out.files.insert(out.files.end(), charts.files.begin(), charts.files.end());
     if (!charts.warning.empty()) out.warnings.push_back(charts.warning);
   }
@@ -341,8 +373,13 @@ WrittenReport writeSlopeFlowReport(const SlopeFlowResult& r, const std::string& 
     out.warnings.push_back(
         "the front was still moving at the last frame (t = " + num(r.front.back().time) +
         " s): runout and stop time are lower bounds; run longer");
-  out.files.emplace_back(kReportJson);
-  io::writeTextAtomically((fs::path(outdir) / kReportJson).string(), slopeReportJson(r, out.files));
+  out.files.insert(out.files.end(), {kReportMarkdown, kReportHtml, kReportJson});
+  const std::string json = slopeReportJson(r, out.files);
+  io::writeTextAtomically((fs::path(outdir) / kReportMarkdown).string(),
+                          reportMarkdown(json, images, out.warnings));
+  io::writeTextAtomically((fs::path(outdir) / kReportHtml).string(),
+                          reportHtml(json, images, out.warnings));
+  io::writeTextAtomically((fs::path(outdir) / kReportJson).string(), json);
   return out;
 }
 

@@ -56,7 +56,7 @@ std::vector<std::string> words(const std::string& s) {
 void readPost(const ConfigNode& post, const RunParameters& params, SlopeSetup& s) {
   requireKnownKeys(
       post, {"flow_direction", "slope_normal", "origin", "scaled_by", "height_grid", "sections",
-             "obstacles", "shock_factor", "upstream_distance", "snapshot_time"});
+             "obstacles", "shock_factor", "upstream_distance", "snapshot_time", "surface"});
   const Vec3 g = params.gravity;
   const double gm = norm(g);
   s.gravity = gm;
@@ -125,6 +125,29 @@ void readPost(const ConfigNode& post, const RunParameters& params, SlopeSetup& s
       sec.time = e.optionalQuantity("time", dim::kTime);
       s.sections.push_back(sec);
     }
+  }
+  if (post.has("surface")) {
+    const std::vector<ConfigNode> list = post.list("surface");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const ConfigNode& e = list[k];
+      requireKnownKeys(e, {"point"});
+      const Vec3 l = s.basis.local(e.vector3("point", dim::kLength));
+      if (!s.surface.empty()) {
+        const auto& prev = s.surface.back();
+        if (l[0] < prev[0] - 1e-9)
+          e.fail("point", "lies upslope of the point before it (s = " + std::to_string(l[0]) +
+                              " m < " + std::to_string(prev[0]) +
+                              " m along the flow direction): list the surface's points in "
+                              "order down the flow");
+        if (std::hypot(l[0] - prev[0], l[2] - prev[1]) < 1e-9)
+          e.fail("point", "repeats the point before it");
+      }
+      s.surface.push_back({l[0], l[2]});
+    }
+    if (s.surface.size() < 2)
+      post.fail("surface",
+                "needs at least two points (a single plane is post.origin and "
+                "post.slope_normal)");
   }
   if (post.has("obstacles")) {
     for (const std::string& w : words(post.string("obstacles"))) {

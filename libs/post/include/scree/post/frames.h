@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "scree/io/files.h"
 #include "scree/post/column_collapse.h"
@@ -32,7 +33,10 @@ std::string detectScene(const std::string& folder);
 // The slope flow metrics of a frames folder; `post_file` as readSlopeSetup(). `scene_file`
 // (sphprep's scene.h5), when not empty, gives the wall normals the frames do not store, for
 // the force on the obstacles; it must be of the frames' case (same case hash), else Error.
+// `view_times` (s): the frames shown from above (SlopeFlowAnalysis::setViews; empty: four
+// evenly spaced).
 SlopeFlowResult analyseSlopeFlow(const std::string& folder, const std::string& post_file = {},
-                                 const Progress& progress = {}, const std::string& scene_file = {});
+                                 const Progress& progress = {}, const std::string& scene_file = {},
+                                 const std::vector<double>& view_times = {});
 
 }  // namespace scree::post

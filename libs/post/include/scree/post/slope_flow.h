@@ -31,7 +31,8 @@ inline constexpr std::string_view kSlopeStopTimeDefinition =
 inline constexpr std::string_view kHeightMapDefinition =
     "square cells of post.height_grid on the slope plane, aligned on post.origin; height of a "
     "cell = max over the sand whose centre lies in it of the distance above the surface (the "
-    "plane through post.origin normal to post.slope_normal) + dp/2; 0 where no sand";
+    "plane through post.origin normal to post.slope_normal, or where post.surface is given "
+    "the distance to that profile, normal to the local surface) + dp/2; 0 where no sand";
 inline constexpr std::string_view kSectionDefinition =
     "the height-map cells of the row holding s = at, across the whole map (heights 0 where the "
     "row is off the map)";
@@ -76,6 +77,16 @@ struct SectionResult {
   std::vector<SectionSample> samples;
 };
 
+// A frame kept for the view from above (views.csv, views.png): its sand and obstacles.
+struct ViewSnapshot {
+  double time = 0;  // s
+  std::vector<SlopePoint> sand, obstacles;
+};
+
+// Frames shown from above when no times are asked for: this many, evenly spaced by index
+// from the first frame to the last (the release, the flow, the deposit).
+inline constexpr std::size_t kDefaultViews = 4;
+
 struct SlopeFlowResult {
   std::string case_name, case_hash;
   std::size_t frames = 0;
@@ -101,6 +112,7 @@ struct SlopeFlowResult {
   std::vector<double> region_mass;  // kg, as setup.regions
   double efficiency_percent = 0;    // NaN unless regions area1 and area2 exist
   std::vector<ObstacleResult> obstacles;
+  std::vector<ViewSnapshot> views;  // in time order, one per distinct frame kept
 };
 
 class SlopeFlowAnalysis {
@@ -114,6 +126,10 @@ class SlopeFlowAnalysis {
   // Wall normals by particle id from the scene file (frames do not store normals), for the
   // force estimate. `scene` must hold the id and normal fields.
   void setWallNormals(const ParticleSet& scene, const std::string& source);
+  // The frames to keep for the view from above: the frame nearest each of `times` (s), or,
+  // when `times` is empty, kDefaultViews frames evenly spaced by index over `frames_total`
+  // frames. Without a call no frame is kept.
+  void setViews(const std::vector<double>& times, std::size_t frames_total);
 
  private:
   SlopeSetup setup_;
@@ -127,6 +143,15 @@ class SlopeFlowAnalysis {
   std::vector<ObstacleResult> obstacles_;
   std::vector<SectionResult> sections_;
   std::vector<double> section_gap_;  // |frame time - asked time| of the kept section
+  struct ViewRequest {
+    bool by_time = false;
+    double time = 0;        // asked for, s
+    std::size_t index = 0;  // frame index, when not by time
+    double gap = 0;         // |frame time - asked time| of the kept frame
+    bool kept = false;
+    ViewSnapshot snapshot;
+  };
+  std::vector<ViewRequest> views_;
   SandPoints last_;
   std::vector<SlopePoint> last_sand_, last_obstacles_;
 };

@@ -16,6 +16,7 @@ namespace scree::post {
 
 inline constexpr const char* kHeightMapCsv = "height_map.csv";
 inline constexpr const char* kObstaclesCsv = "obstacles.csv";
+inline constexpr const char* kViewsCsv = "views.csv";
 
 // time_s,front_m,front_moving_m,moving_mass_fraction (+ time_scaled,front_scaled with D).
 std::string slopeFrontCsv(const SlopeFlowResult& r);
@@ -26,14 +27,19 @@ std::string heightMapCsv(const SlopeFlowResult& r);
 std::string sectionCsv(const SlopeFlowResult& r, const SectionResult& s);
 // One row per frame and obstacle.
 std::string obstaclesCsv(const SlopeFlowResult& r);
+// time_s,s_m,t_m,h_m,speed_m_s,particle ("sand" or the obstacle's name): every particle of
+// each frame kept for the view from above (SlopeFlowResult::views).
+std::string viewsCsv(const SlopeFlowResult& r);
 // "section_" + the name with every character other than [A-Za-z0-9._-] as '_' + ".csv".
 std::string sectionFileName(const std::string& name);
 std::string slopeReportJson(const SlopeFlowResult& r, const std::vector<std::string>& files);
 std::string slopeSummaryText(const SlopeFlowResult& r);
 
 // Writes the CSVs, report.json, the charts (unless plot_script is empty: front.png,
-// height_map.png with region and obstacle outlines, sections.png when there are sections)
-// and report.json again with every file, each atomically, into `outdir` (created).
+// height_map.png with region and obstacle outlines, sections.png when there are sections,
+// views.png when frames were kept for it, forces.png when there are obstacles), the report
+// page (report.md, report.html) and report.json again with every file, each atomically,
+// into `outdir` (created).
 WrittenReport writeSlopeFlowReport(const SlopeFlowResult& r, const std::string& outdir,
                                    const std::string& plot_script,
                                    const std::string& python = "/usr/bin/python3");

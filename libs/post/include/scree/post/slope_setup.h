@@ -55,7 +55,23 @@ struct SlopeSetup {
   double shock_factor = 1.5;            // bow shock: depth > factor x upstream mean depth
   double upstream_distance = 0;         // m; 0: three obstacle widths
   std::optional<double> snapshot_time;  // obstacle metrics at the frame nearest this, s
+  // post.surface: the slope surface as a profile down the flow, (s, h) of its points in
+  // `basis`, s non-decreasing; the surface runs straight across the slope through each point
+  // and the end pieces extend without bound. Empty: the plane h = 0.
+  std::vector<std::array<double, 2>> surface;
 };
+
+// Height of the point (s, h) of the slope frame above the surface `profile` (post.surface),
+// normal to the local surface: its distance to the nearest point of the polyline, positive
+// on the flow's side (left of the profile walked downslope). Where the slope flattens (the
+// stake rows' kink, a valley) every point above has its foot on a piece and the nearer piece
+// counts; where it steepens (a ridge, a panel's end) a point in the edge's wedge is nearest
+// the edge itself. An empty profile is the plane h = 0: the height is h.
+double heightAboveSurface(const std::vector<std::array<double, 2>>& profile, double s, double h);
+
+// h of the profile at downslope distance s, the end pieces extended (at a vertical step, the
+// upper end); 0 for an empty profile.
+double surfaceLevel(const std::vector<std::array<double, 2>>& profile, double s);
 
 // True when the frames are of a slope flow: the case text has a `post:` section, or gravity
 // is tilted out of the z axis (a slope frame). Otherwise sphpost measures a column collapse.
