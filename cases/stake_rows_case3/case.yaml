@@ -93,6 +93,12 @@ post:
   flow_direction: 1 0 0
   origin: 0 0 0 m
   obstacles: stakes
+  surface:               # heights normal to the panel below (45 deg, then 20 deg), then the
+    - {point: -1.2728 0 1.2728 m}   # catch floor: the top of the 45 deg panel,
+    - {point: 0 0 0 m}              # the kink,
+    - {point: 1.6914 0 -0.6156 m}   # the end of the 20 deg panel (1.80 m along it),
+    - {point: 1.6914 0 -0.70 m}     # down to the catch floor
+    - {point: 2.55 0 -0.70 m}
 
 # Area 1 and Area 2 (the masses sphpost reports) are in regions.yaml beside this file, so a
 # study can swap them without touching the case:
