@@ -26,8 +26,13 @@ int main(int argc, char** argv) {
       "  11  guard: a particle left the domain box\n"
       "  12  guard: the stable time step fell below guards.min_time_step\n"
       "  13  guard: density left rho0 (1 +- guards.density_band)\n"
+      "  14  guard: a sand particle got behind a wall's boundary particles (checked every\n"
+      "      8 steps, from step 1)\n"
       "A guard writes the state where it tripped as one more frame, and prints the step,\n"
-      "time, particle id and position."};
+      "time, particle id and position. With guards.action: warn in the case, guards 11, 13\n"
+      "and 14 warn instead (the first 3 of each printed, all counted in the log at every\n"
+      "frame and at the end) and the run goes on; a particle that left the domain is\n"
+      "removed. 10 and 12 always stop."};
   scree::app::RunOptions opt;
   int threads = 0;
   bool quiet = false;

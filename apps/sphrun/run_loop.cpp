@@ -28,46 +28,73 @@ class FrameWriter {
 
   void write(const FrameInfo& info, ParticleSet& particles) {
     io::writeFrame(path(io::frameFileName(info.index)), info, params_, particles);
-    if (static_cast<std::size_t>(info.index) < infos_.size()) infos_.resize(info.index);
-    infos_.push_back(info);
-    std::vector<std::string> files;
-    std::vector<std::size_t> counts;
-    for (const auto& i : infos_) {
-      files.push_back(io::frameFileName(i.index));
-      counts.push_back(particles.size());
+    if (static_cast<std::size_t>(info.index) < infos_.size()) {
+      infos_.resize(info.index);
+      counts_.resize(info.index);
     }
+    infos_.push_back(info);
+    counts_.push_back(particles.size());  // shrinks where guards.action: warn removed sand
+    std::vector<std::string> files;
+    for (const auto& i : infos_) files.push_back(io::frameFileName(i.index));
     std::vector<FieldSpec> frame_fields;
     for (const auto& f : particles.fields())
       if (f.in_frames) frame_fields.push_back(f);
-    io::writeXdmfSeries(path("frames.xdmf"), files, infos_, counts, frame_fields);
+    io::writeXdmfSeries(path("frames.xdmf"), files, infos_, counts_, frame_fields);
   }
   // Frames already written before a checkpoint, restored on --resume.
-  void restore(std::vector<FrameInfo> infos) { infos_ = std::move(infos); }
+  void restore(std::vector<FrameInfo> infos, std::vector<std::size_t> counts) {
+    infos_ = std::move(infos);
+    counts_ = std::move(counts);
+  }
   const std::vector<FrameInfo>& infos() const { return infos_; }
+  const std::vector<std::size_t>& counts() const { return counts_; }
   std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
 
  private:
   std::string dir_;
   const RunParameters& params_;
   std::vector<FrameInfo> infos_;
+  std::vector<std::size_t> counts_;  // particles in each frame
 };
 
-// solver_state of a checkpoint: the frames written so far, as (index, time, step) triples.
-std::vector<double> encodeFrames(const std::vector<io::FrameInfo>& infos) {
-  std::vector<double> out;
-  for (const auto& i : infos) {
-    out.push_back(i.index);
-    out.push_back(i.time);
-    out.push_back(static_cast<double>(i.step));
+// solver_state of a checkpoint: the frames written so far, as (index, time, step, particle
+// count) quadruples after the marker kQuadruples; checkpoints written before particles could be
+// removed (guards.action: warn) hold (index, time, step) triples and one count for all.
+constexpr double kQuadruples = -4;
+std::vector<double> encodeFrames(const std::vector<io::FrameInfo>& infos,
+                                 const std::vector<std::size_t>& counts) {
+  std::vector<double> out{kQuadruples};
+  for (std::size_t k = 0; k < infos.size(); ++k) {
+    out.push_back(infos[k].index);
+    out.push_back(infos[k].time);
+    out.push_back(static_cast<double>(infos[k].step));
+    out.push_back(static_cast<double>(counts[k]));
   }
   return out;
 }
-std::vector<io::FrameInfo> decodeFrames(const std::vector<double>& s, const std::string& file) {
-  if (s.size() % 3 != 0) throw FormatError(file, "checkpoint's frame list is damaged");
-  std::vector<io::FrameInfo> out;
-  for (std::size_t k = 0; k < s.size(); k += 3)
-    out.push_back({static_cast<int>(s[k]), s[k + 1], static_cast<long>(s[k + 2])});
-  return out;
+std::pair<std::vector<io::FrameInfo>, std::vector<std::size_t>> decodeFrames(
+    const std::vector<double>& s, const std::string& file, std::size_t particles) {
+  const bool quads = !s.empty() && s[0] == kQuadruples;
+  const std::size_t first = quads ? 1 : 0, width = quads ? 4 : 3;
+  if ((s.size() - first) % width != 0)
+    throw FormatError(file, "checkpoint's frame list is damaged");
+  std::vector<io::FrameInfo> infos;
+  std::vector<std::size_t> counts;
+  for (std::size_t k = first; k < s.size(); k += width) {
+    infos.push_back({static_cast<int>(s[k]), s[k + 1], static_cast<long>(s[k + 2])});
+    const double c = quads ? s[k + 3] : static_cast<double>(particles);
+    if (!(c >= 0 && c <= 4e9)) throw FormatError(file, "checkpoint's frame list is damaged");
+    counts.push_back(static_cast<std::size_t>(c));
+  }
+  return {std::move(infos), std::move(counts)};
+}
+
+// One line with what the guards found where guards.action: warn let the run go on.
+std::string warningCounts(const solver::GuardWarnings& w) {
+  return "guards (action: warn) so far: " + std::to_string(w.removed) +
+         " particles removed (left-domain), " + std::to_string(w.wall_crossings) +
+         " wall crossings, " + std::to_string(w.density) +
+         " particle-steps outside the density band";
 }
 
 std::string formatDuration(double s) {
@@ -120,7 +147,8 @@ int run(const RunOptions& opt) {
     ParticleSet restored = std::move(cp.particles);
     addStandardFields(restored);  // fields not in checkpoints (pressure) come back as zeros
     particles = std::move(restored);
-    frames.restore(decodeFrames(cp.solver_state, checkpoint_path));
+    auto [infos, counts] = decodeFrames(cp.solver_state, checkpoint_path, particles.size());
+    frames.restore(std::move(infos), std::move(counts));
     start_time = cp.time;
     start_step = cp.step;
     next_output = cp.next_output_time;
@@ -137,15 +165,22 @@ int run(const RunOptions& opt) {
     cp.time = solver.time();
     cp.step = solver.stepCount();
     cp.next_output_time = next_output;
-    cp.solver_state = encodeFrames(frames.infos());
+    cp.solver_state = encodeFrames(frames.infos(), frames.counts());
     cp.params = params;
     cp.particles = particles;
     io::writeCheckpoint(checkpoint_path, cp);
   };
+  long warnings_logged = 0;
   auto writeFrame = [&] {
     solver.updateDerivedFields();
     frames.write({next_index, solver.time(), solver.stepCount()}, particles);
     ++next_index;
+    if (solver.guardWarnings().total() != warnings_logged) {
+      warnings_logged = solver.guardWarnings().total();
+      log::endProgress();
+      log::warn(warningCounts(solver.guardWarnings()) +
+                " (at t = " + std::to_string(solver.time()) + " s)");
+    }
   };
 
   if (!opt.resume) {
@@ -209,6 +244,8 @@ int run(const RunOptions& opt) {
             " frames, wall " + formatDuration(wall) + ", " +
             std::to_string(steps * static_cast<double>(particles.size()) / std::max(wall, 1e-9)) +
             " particle-steps/s");
+  if (solver.guardWarnings().total() > 0)
+    log::warn("done with warnings: " + warningCounts(solver.guardWarnings()));
   return 0;
 }
 

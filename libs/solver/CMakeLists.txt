@@ -3,6 +3,7 @@ add_library(scree_solver
   src/guards.cpp
   src/materials.cpp
   src/solver.cpp
+  src/solver_guards.cpp
 )
 add_library(scree::solver ALIAS scree_solver)
 target_include_directories(scree_solver PUBLIC include)

@@ -179,3 +179,13 @@ foreach(mode read_only_folder folder_removed full_disk bad_checkpoint)
   set_tests_properties(apps.sphrun.failure.${mode} PROPERTIES LABELS unit TIMEOUT 300
                                                               SKIP_RETURN_CODE 77)
 endforeach()
+
+# Run guards triggered on purpose (issue 5): a grain inside a wall's layers (wall-crossing,
+# exit 14) and sand running out of the domain (left-domain, exit 11), each stopping the run
+# and, with guards.action: warn, going on with a count. guards.sh says what each asserts.
+foreach(mode wall_crossing left_domain)
+  add_test(NAME apps.sphrun.guard.${mode}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/guards.sh $<TARGET_FILE_DIR:sphrun> ${inputs}
+                   ${work}/guard_${mode} ${mode})
+  set_tests_properties(apps.sphrun.guard.${mode} PROPERTIES LABELS unit TIMEOUT 300)
+endforeach()

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 add_executable(solver_tests
   cell_grid_test.cpp
+  guards_test.cpp
   kernels_test.cpp
   materials_test.cpp
   solver_physics_test.cpp

@@ -72,18 +72,29 @@ std::span<const std::int32_t> ParticleSet::i32(std::string_view name, int compon
 
 void ParticleSet::permute(std::span<const std::uint32_t> order) {
   if (order.size() != size_) throw Error("permutation size does not match the particle count");
-  std::vector<double> tmp_d(size_);
-  std::vector<std::int32_t> tmp_i(size_);
+  keep(order);
+}
+
+void ParticleSet::keep(std::span<const std::uint32_t> kept) {
+  if (kept.size() > size_) throw Error("more particles kept than the set holds");
+  for (const std::uint32_t k : kept)
+    if (k >= size_) throw Error("kept particle index out of range");
+  const std::size_t n = kept.size();
+  std::vector<double> tmp_d(n);
+  std::vector<std::int32_t> tmp_i(n);
   for (auto& f : f64_)
     for (auto& c : f) {
-      for (std::size_t i = 0; i < size_; ++i) tmp_d[i] = c[order[i]];
+      tmp_d.resize(n);  // after a swap it holds the old column, of the old size
+      for (std::size_t i = 0; i < n; ++i) tmp_d[i] = c[kept[i]];
       c.swap(tmp_d);
     }
   for (auto& f : i32_)
     for (auto& c : f) {
-      for (std::size_t i = 0; i < size_; ++i) tmp_i[i] = c[order[i]];
+      tmp_i.resize(n);
+      for (std::size_t i = 0; i < n; ++i) tmp_i[i] = c[kept[i]];
       c.swap(tmp_i);
     }
+  size_ = n;
 }
 
 void ParticleSet::append(const ParticleSet& other) {

@@ -88,6 +88,7 @@ RunParameters parseRunParameters(const ConfigNode& root) {
     p.density_band = g->number("density_band", p.density_band, Bounds{0.0, 10.0, true});
     p.min_time_step = g->quantity("min_time_step", dim::kTime, p.min_time_step, Bounds::positive());
     p.rest_speed = g->quantity("rest_speed", dim::kSpeed, p.rest_speed, Bounds::positive());
+    p.guard_action = g->choice("action", {"stop", "warn"}, p.guard_action);
   }
   return p;
 }
@@ -150,6 +151,7 @@ std::string toJson(const RunParameters& p) {
       {"density_band", p.density_band},
       {"min_time_step", p.min_time_step},
       {"rest_speed", p.rest_speed},
+      {"guard_action", p.guard_action},
       {"wall_names", p.wall_names},
   };
   return j.dump(1);
@@ -198,6 +200,11 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
     p.density_band = j.at("density_band");
     p.min_time_step = j.at("min_time_step");
     p.rest_speed = j.at("rest_speed");
+    // Scenes written before these keys existed: the defaults.
+    p.guard_action = j.value("guard_action", std::string("stop"));
+    if (p.guard_action != "stop" && p.guard_action != "warn")
+      throw FormatError(file, "run parameters: guard_action '" + p.guard_action +
+                                  "' is neither 'stop' nor 'warn'");
     p.wall_names = j.at("wall_names").get<std::vector<std::string>>();
   } catch (const json::exception& e) {
     throw FormatError(file, std::string("run parameters are unreadable: ") + e.what());

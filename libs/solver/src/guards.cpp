@@ -15,6 +15,8 @@ const char* guardName(GuardKind k) {
       return "time-step-collapse";
     case GuardKind::kDensityRunaway:
       return "density-runaway";
+    case GuardKind::kWallCrossing:
+      return "wall-crossing";
   }
   return "unknown";
 }

@@ -46,6 +46,10 @@ Solver::Solver(const RunParameters& params, ParticleSet& particles)
   summation_ = params_.density_model == "summation";
   coulomb_ = params_.boundary_model == "coulomb";
   wall_friction_ = std::tan(params_.wall_friction_angle);
+  resizeScratch();
+}
+
+void Solver::resizeScratch() {
   const std::size_t n = particles_.size();
   for (auto* v : {&hx_, &hy_, &hz_, &hvx_, &hvy_, &hvz_, &hrho_}) v->resize(n);
   for (auto& v : hs_) v.resize(n);
@@ -100,6 +104,7 @@ void Solver::sortParticles() {
       grid_, particles_.f64(field::kPosition, 0).data(), particles_.f64(field::kPosition, 1).data(),
       particles_.f64(field::kPosition, 2).data(), cell_size_,
       [&](std::uint32_t p) { return kind_[p] == kSand || cells_near_sand_[grid_.cellOf(p)] != 0; });
+  lists_current_ = true;
 }
 
 // sigma/rho^2 of each particle with sigma = -P I + S (sand, S already on the yield surface)
@@ -429,59 +434,10 @@ void Solver::advanceVelocity(const Derivatives& d, std::int64_t i, double dt, do
   vz = vn * nz + keep * tz;
 }
 
-// Summed density falls short of rho0 at every free surface by design, so there only an
-// excess is implausible; integrated density must stay in the band both ways.
-bool Solver::densityPlausible(double ratio) const {
-  const double band = params_.density_band;
-  return summation_ ? ratio <= 1.0 + band : std::abs(ratio - 1.0) <= band;
-}
-
-void Solver::checkGuards() const {
-  const auto n = static_cast<std::int64_t>(particles_.size());
-  const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
-             z = particles_.f64(field::kPosition, 2);
-  const auto vx = particles_.f64(field::kVelocity, 0), vy = particles_.f64(field::kVelocity, 1),
-             vz = particles_.f64(field::kVelocity, 2);
-  const auto rho = particles_.f64(field::kDensity);
-  const auto ids = particles_.i32(field::kId);
-  const double rho0 = params_.material.density;
-  const auto& lo = params_.domain_min;
-  const auto& hi = params_.domain_max;
-  // Find the first offending particle in index order, so the report is deterministic.
-  std::int64_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad)
-  for (std::int64_t i = 0; i < n; ++i) {
-    double sum = x[i] + y[i] + z[i] + vx[i] + vy[i] + vz[i] + rho[i];
-    for (int c = 0; c < 6; ++c) sum += particles_.f64(field::kDeviatoricStress, c)[i];
-    const bool finite = std::isfinite(sum);
-    const bool inside = x[i] >= lo[0] && x[i] <= hi[0] && y[i] >= lo[1] && y[i] <= hi[1] &&
-                        z[i] >= lo[2] && z[i] <= hi[2];
-    const bool dense = densityPlausible(rho[i] / rho0);
-    if (!finite || !inside || !dense) bad = std::min(bad, i);
-  }
-  if (bad == n) return;
-  const auto i = bad;
-  const std::array<double, 3> p{x[i], y[i], z[i]};
-  double sum = x[i] + y[i] + z[i] + vx[i] + vy[i] + vz[i] + rho[i];
-  for (int c = 0; c < 6; ++c) sum += particles_.f64(field::kDeviatoricStress, c)[i];
-  if (!std::isfinite(sum))
-    throw GuardError(GuardKind::kNotFinite, step_, time_, ids[i], p,
-                     "NaN or inf in position, velocity, density or stress: the time step may be "
-                     "too large (lower time.cfl) or the material too stiff for dp");
-  if (!densityPlausible(rho[i] / rho0))
-    throw GuardError(GuardKind::kDensityRunaway, step_, time_, ids[i], p,
-                     "density " + std::to_string(rho[i]) + " kg/m^3 is outside rho0 (1 +- " +
-                         std::to_string(params_.density_band) +
-                         "): raise the stiffness (pressure.factor) or lower time.cfl");
-  throw GuardError(GuardKind::kLeftDomain, step_, time_, ids[i], p,
-                   "the particle left the domain box; enlarge `domain` in the case file or "
-                   "check for a hole in the walls");
-}
-
 void Solver::updateDerivedFields() {
   // Frames show the density of the positions they hold.
   if (summation_) {
-    if (!grid_.built()) sortParticles();  // idempotent: the first step's sort keeps this order
+    if (!lists_current_) sortParticles();  // idempotent: the next step's sort keeps this order
     sumDensity(currentState());
   }
   const auto rho = particles_.f64(field::kDensity);

@@ -41,6 +41,9 @@ class ParticleSet {
 
   // Reorders every field: new particle i is old particle order[i].
   void permute(std::span<const std::uint32_t> order);
+  // Keeps only the particles listed (new particle i is old particle kept[i]): how the solver
+  // removes a particle that left the domain when the user chose guards.action: warn.
+  void keep(std::span<const std::uint32_t> kept);
   // Appends the particles of another set with the same fields (matched by name).
   void append(const ParticleSet& other);
 

@@ -84,6 +84,11 @@ struct RunParameters {
   std::array<double, 3> domain_min{0, 0, 0}, domain_max{0, 0, 0};  // set by sphprep
   double density_band = 0.5;    // |rho/rho0 - 1| above this stops the run
   double min_time_step = 1e-9;  // s; a smaller stable step stops the run
+  // What the guards that can let a run go on do when they trip (guards.action): "stop" (the
+  // default) stops the run with the guard's exit code; "warn" logs the first few, counts
+  // them and goes on: a particle that left the domain is removed, a wall crossing and a
+  // density outside the band are only reported. NaN/inf and the time step collapse always stop.
+  std::string guard_action = "stop";
   // Sand whose speed is below this counts as at rest (for stop time and diagnostics).
   double rest_speed = 0.005;  // m/s
 

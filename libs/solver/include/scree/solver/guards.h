@@ -14,6 +14,7 @@ enum class GuardKind : int {
   kLeftDomain = 11,        // a particle left the domain box
   kTimeStepCollapse = 12,  // the stable time step fell below the floor
   kDensityRunaway = 13,    // density left the plausible band around rho0
+  kWallCrossing = 14,      // a sand particle got behind a wall's boundary particles
 };
 
 const char* guardName(GuardKind k);
@@ -33,6 +34,15 @@ class GuardError : public Error {
   long step_;
   double time_;
   long particle_id_;
+};
+
+// What the guards found where they warn instead of stopping (guards.action: warn), since the
+// start of this process (a resumed run counts from the resume).
+struct GuardWarnings {
+  long removed = 0;         // left-domain: sand particles removed from the run
+  long wall_crossings = 0;  // wall-crossing: sand particles found behind a wall, summed over checks
+  long density = 0;         // density-runaway: particles outside the band, summed over steps
+  long total() const { return removed + wall_crossings + density; }
 };
 
 }  // namespace scree::solver

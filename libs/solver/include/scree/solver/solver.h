@@ -14,6 +14,7 @@
 #include "scree/core/particle_set.h"
 #include "scree/core/run_parameters.h"
 #include "scree/solver/cell_grid.h"
+#include "scree/solver/guards.h"
 #include "scree/solver/materials.h"
 #include "scree/solver/neighbour_list.h"
 
@@ -52,8 +53,11 @@ class Solver {
   const PhaseSeconds& phaseSeconds() const { return phases_; }
   // Writes the derived pressure field (for frames).
   void updateDerivedFields();
-  // Checks the guards on the current state (also done after every step).
-  void checkGuards() const;
+  // Checks the guards on the current state (also done after every step). With
+  // guards.action: warn it may remove particles that left the domain (particles().size()
+  // then shrinks) and counts what it found in guardWarnings().
+  void checkGuards();
+  const GuardWarnings& guardWarnings() const { return warnings_; }
   const RunParameters& params() const { return params_; }
   std::size_t bytesPerParticle() const;
 
@@ -86,6 +90,12 @@ class Solver {
   void sumDensity(const Kernel& kernel, const State& s);
   void sumDensity(const State& s);
   bool densityPlausible(double rho_over_rho0) const;
+  template <class Kernel>
+  std::vector<std::int64_t> wallCrossings(const Kernel& kernel) const;  // solver_guards.cpp
+  int wallBehind(std::int64_t i) const;
+  void warnOnce(GuardKind kind, long count, const GuardError& first);
+  void removeOutside();
+  void resizeScratch();                // to particles_.size()
   void prepareStress(const State& s);  // sigma/rho^2 per particle
   double stableTimeStep(const State& s, const Derivatives& d);
   double applyReturnMap(double rho, Sym6& dev) const;  // returns the density after it
@@ -110,6 +120,9 @@ class Solver {
   long step_ = 0;
   StepStats stats_;
   PhaseSeconds phases_;
+  bool lists_current_ = false;  // grid and neighbour lists match the particles' order
+  GuardWarnings warnings_;
+  std::array<long, 5> warnings_printed_{};  // per GuardKind, from kNotFinite
 };
 
 }  // namespace scree::solver

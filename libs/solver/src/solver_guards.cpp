@@ -1,0 +1,231 @@
+// SPDX-License-Identifier: Apache-2.0
+// The guards of Solver (issue 5): checked on the state at the end of every step. Each finds
+// the first offending particle in index order, so the report does not depend on the thread
+// count. With guards.action: warn, the guards that can let the run go on (left-domain,
+// wall-crossing, density-runaway) log the first few events, count all of them and go on.
+#include <omp.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scree/core/log.h"
+#include "scree/solver/guards.h"
+#include "scree/solver/kernels.h"
+#include "scree/solver/solver.h"
+
+namespace scree::solver {
+namespace {
+
+// The wall-crossing check runs on steps 1, 1 + N, 1 + 2N, ... A step moves no particle by more
+// than kCellSkin * support / 2 = 0.03 dp (the time step bound in stableTimeStep), so in N = 8
+// steps a grain moves at most 0.25 dp, while the band where a crossing grain is caught is
+// some 2 dp deep (see wallCrossings): it cannot slip through between two checks.
+constexpr long kWallCheckEvery = 8;
+// Events printed in full per guard when warning; the rest are counted (frame lines, summary).
+constexpr long kWarningsPrinted = 3;
+
+}  // namespace
+
+// Summed density falls short of rho0 at every free surface by design, so there only an
+// excess is implausible; integrated density must stay in the band both ways.
+bool Solver::densityPlausible(double ratio) const {
+  const double band = params_.density_band;
+  return summation_ ? ratio <= 1.0 + band : std::abs(ratio - 1.0) <= band;
+}
+
+// Wall crossing. Sand particle i has crossed a wall when both hold:
+//  (a) it lies behind a boundary particle j of the wall: more than dp/2 on j's solid side
+//      along j's outward normal n_j (d = x_ij . n_j < -dp/2) and within dp/2 of the line
+//      through j along n_j (|x_ij - d n_j| < dp/2). The space so defined behind a wall
+//      particle is solid for a wall of the usual `layers` (>= 2h/dp) thickness. Unlike "on
+//      the solid side of the nearest wall particle", (a) does not flag sand above a convex
+//      edge (the top of a stake, a chute's lip): that sand is beside the edge particles,
+//      not behind them, though it is on the solid side of their sideways normals;
+//  (b) the walls hold more than half of the kernel-weighted mass about i (its own included):
+//      sum_walls m_j W_ij > 1/2 sum_all m_j W_ij. A grain that falls past the rim of a floor
+//      is below the rim particles' plane and may be within dp/2 of one's normal line, but
+//      walls are on one side of it only (about a quarter of its neighbourhood); inside the
+//      layers they are all around.
+// A grain that passes the first layer is caught behind it or behind the staggered second
+// layer once more than dp/2 past that layer's centres, and stays caught until it is a
+// support radius beyond the last layer. Walls thinner than 2 dp (below the resolution) or
+// with wrong normals can trip it; the message says so. Only sand with a wall particle in its
+// neighbour list is examined, and (b) is evaluated only where (a) holds, so a check costs
+// less than a tenth of a density sum. Returns the crossing particles in index order.
+template <class Kernel>
+std::vector<std::int64_t> Solver::wallCrossings(const Kernel& kernel) const {
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  const double* x = particles_.f64(field::kPosition, 0).data();
+  const double* y = particles_.f64(field::kPosition, 1).data();
+  const double* z = particles_.f64(field::kPosition, 2).data();
+  const double* nx = particles_.f64(field::kNormal, 0).data();
+  const double* ny = particles_.f64(field::kNormal, 1).data();
+  const double* nz = particles_.f64(field::kNormal, 2).data();
+  const double* mass = particles_.f64(field::kMass).data();
+  const double half = 0.5 * params_.particle_spacing, r2max = support_ * support_;
+  std::vector<std::uint8_t> crossed(static_cast<std::size_t>(n), 0);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (kind_[i] != kSand) continue;
+    bool behind = false;
+    forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+      if (behind || kind_[j] == kSand) return;
+      const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+      const double d = dx * nx[j] + dy * ny[j] + dz * nz[j];
+      if (d >= -half) return;
+      const double lx = dx - d * nx[j], ly = dy - d * ny[j], lz = dz - d * nz[j];
+      behind = lx * lx + ly * ly + lz * lz < half * half;
+    });
+    if (!behind) continue;
+    double wall = 0, all = 0;
+    forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+      const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= r2max) return;
+      const double w = mass[j] * kernel.value(std::sqrt(r2));
+      all += w;
+      if (kind_[j] != kSand) wall += w;
+    });
+    if (wall > 0.5 * all) crossed[static_cast<std::size_t>(i)] = 1;
+  }
+  std::vector<std::int64_t> out;
+  for (std::int64_t i = 0; i < n; ++i)
+    if (crossed[static_cast<std::size_t>(i)]) out.push_back(i);
+  return out;
+}
+
+// The wall particle that sand particle i is behind (for the message): the nearest of them.
+int Solver::wallBehind(std::int64_t i) const {
+  const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
+             z = particles_.f64(field::kPosition, 2);
+  const auto wall = particles_.i32(field::kWallId);
+  double best = 1e300;
+  int id = -1;
+  forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+    if (kind_[j] == kSand) return;
+    const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    if (r2 < best) best = r2, id = wall[j];
+  });
+  return id;
+}
+
+void Solver::warnOnce(GuardKind kind, long count, const GuardError& first) {
+  long& printed =
+      warnings_printed_[static_cast<int>(kind) - static_cast<int>(GuardKind::kNotFinite)];
+  if (printed < kWarningsPrinted)
+    log::warn(std::string(first.what()) + " (guards.action: warn, so the run goes on" +
+              (count > 1 ? "; " + std::to_string(count) + " particles this step)" : ")"));
+  if (++printed == kWarningsPrinted)
+    log::warn(std::string("further ") + guardName(kind) +
+              " warnings are counted, not printed: the counts are logged with every frame and "
+              "at the end");
+}
+
+void Solver::checkGuards() {
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
+             z = particles_.f64(field::kPosition, 2);
+  const auto vx = particles_.f64(field::kVelocity, 0), vy = particles_.f64(field::kVelocity, 1),
+             vz = particles_.f64(field::kVelocity, 2);
+  const auto rho = particles_.f64(field::kDensity);
+  const auto ids = particles_.i32(field::kId);
+  const double rho0 = params_.material.density;
+  const auto& lo = params_.domain_min;
+  const auto& hi = params_.domain_max;
+  // First offender of each kind in index order, and how many there are.
+  std::int64_t nonfinite = n, outside = n, dense = n;
+  long outside_count = 0, dense_count = 0;
+#pragma omp parallel for schedule(static) reduction(min : nonfinite, outside, dense) \
+    reduction(+ : outside_count, dense_count)
+  for (std::int64_t i = 0; i < n; ++i) {
+    double sum = x[i] + y[i] + z[i] + vx[i] + vy[i] + vz[i] + rho[i];
+    for (int c = 0; c < 6; ++c) sum += particles_.f64(field::kDeviatoricStress, c)[i];
+    if (!std::isfinite(sum)) nonfinite = std::min(nonfinite, i);
+    const bool inside = x[i] >= lo[0] && x[i] <= hi[0] && y[i] >= lo[1] && y[i] <= hi[1] &&
+                        z[i] >= lo[2] && z[i] <= hi[2];
+    if (!inside) outside = std::min(outside, i), ++outside_count;
+    if (!densityPlausible(rho[i] / rho0)) dense = std::min(dense, i), ++dense_count;
+  }
+  auto at = [&](std::int64_t i) { return std::array<double, 3>{x[i], y[i], z[i]}; };
+  // Never with a warning: nothing sensible follows from a NaN.
+  if (nonfinite < n)
+    throw GuardError(GuardKind::kNotFinite, step_, time_, ids[nonfinite], at(nonfinite),
+                     "NaN or inf in position, velocity, density or stress: the time step may be "
+                     "too large (lower time.cfl) or the material too stiff for dp");
+
+  const bool warn = params_.guard_action == "warn";
+  // The neighbour lists are those of this step (positions moved by less than the cell skin
+  // since), absent before the first step and after a removal.
+  if (lists_current_ && (step_ - 1) % kWallCheckEvery == 0) {
+    const auto crossings = params_.kernel == "wendland_c2" ? wallCrossings(WendlandC2(h_))
+                                                           : wallCrossings(CubicSpline(h_));
+    if (!crossings.empty()) {
+      const std::int64_t i = crossings.front();
+      const int w = wallBehind(i);
+      const std::string wall =
+          w >= 0 && static_cast<std::size_t>(w) < params_.wall_names.size()
+              ? "wall '" + params_.wall_names[static_cast<std::size_t>(w)] + "'"
+              : "a wall";
+      const GuardError e(GuardKind::kWallCrossing, step_, time_, ids[i], at(i),
+                         "the sand particle is behind the boundary particles of " + wall +
+                             ": the wall is thinner than the kernel support (raise its "
+                             "layers:), its normals point the wrong way (side:), or the sand "
+                             "hits it too fast for dp (lower time.cfl or dp)");
+      if (!warn) throw e;
+      warnings_.wall_crossings += static_cast<long>(crossings.size());
+      warnOnce(GuardKind::kWallCrossing, static_cast<long>(crossings.size()), e);
+    }
+  }
+  if (dense < n) {
+    const GuardError e(GuardKind::kDensityRunaway, step_, time_, ids[dense], at(dense),
+                       "density " + std::to_string(rho[dense]) + " kg/m^3 is outside rho0 (1 +- " +
+                           std::to_string(params_.density_band) +
+                           "): raise the stiffness (pressure.factor) or lower time.cfl");
+    if (!warn) throw e;
+    warnings_.density += dense_count;
+    warnOnce(GuardKind::kDensityRunaway, dense_count, e);
+  }
+  if (outside < n) {
+    const GuardError e(GuardKind::kLeftDomain, step_, time_, ids[outside], at(outside),
+                       "the particle left the domain box; enlarge `domain` in the case file or "
+                       "check for a hole in the walls");
+    if (!warn) throw e;
+    warnOnce(GuardKind::kLeftDomain, outside_count, e);
+    removeOutside();
+  }
+}
+
+// guards.action: warn: sand that left the domain is removed from the run (its mass with it;
+// the count is in the log), so that it cannot fall for ever and stretch the cell grid.
+void Solver::removeOutside() {
+  const auto n = particles_.size();
+  const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
+             z = particles_.f64(field::kPosition, 2);
+  const auto kind = particles_.i32(field::kKind);
+  const auto& lo = params_.domain_min;
+  const auto& hi = params_.domain_max;
+  std::vector<std::uint32_t> kept;
+  kept.reserve(n);
+  long sand_left = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool inside = x[i] >= lo[0] && x[i] <= hi[0] && y[i] >= lo[1] && y[i] <= hi[1] &&
+                        z[i] >= lo[2] && z[i] <= hi[2];
+    if (inside || kind[i] != kSand) {
+      kept.push_back(static_cast<std::uint32_t>(i));
+      sand_left += kind[i] == kSand;
+    }
+  }
+  warnings_.removed += static_cast<long>(n - kept.size());
+  if (sand_left == 0)
+    throw GuardError(GuardKind::kLeftDomain, step_, time_, -1, {0, 0, 0},
+                     "every sand particle has left the domain box; enlarge `domain` in the case "
+                     "file or check for a hole in the walls");
+  particles_.keep(kept);
+  resizeScratch();
+  lists_current_ = false;
+}
+
+}  // namespace scree::solver

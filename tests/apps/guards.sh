@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Run guards triggered on purpose (issue 5), through sphprep and sphrun:
+#   guards.sh BIN_DIR INPUTS_DIR WORK MODE
+# MODE is one of
+#   wall_crossing  a sand grain inside the floor's layers (inputs/grain_in_floor.yaml): exit 14,
+#                  the message gives guard, step 1, time, particle id and position and names
+#                  the wall, and the state at the guard is written as a last frame; with
+#                  --set guards.action=warn the run finishes (exit 0), prints the first
+#                  warnings and ends with their count;
+#   left_domain    sand running off a small floor out of the domain (inputs/small_floor.yaml):
+#                  exit 11 with particle id and position; with guards.action=warn the grains
+#                  are removed (exit 0, the count in the log at the frames and at the end), the
+#                  last frames hold fewer particles, and sphpost reads the frames.
+# SPDX-License-Identifier: Apache-2.0
+set -uo pipefail
+bin=$1 inputs=$2 work=$3 mode=$4
+fail() { echo "FAIL ($mode): $*" >&2; exit 1; }
+rm -rf "$work"
+mkdir -p "$work"
+# run CASE_NAME [sphprep --set ...]: prepares the scene and runs sphrun; sets $status.
+run() {
+  local name=$1
+  shift
+  "$bin/sphprep" "$inputs/$name.yaml" "$@" -o "$work/scene" -q || fail "sphprep failed"
+  rm -rf "$work/frames"
+  "$bin/sphrun" "$work/scene/scene.h5" -o "$work/frames" --threads 1 -q >"$work/out" 2>"$work/err"
+  status=$?
+  echo "sphrun ($name $*) -> exit $status: $(head -c 800 "$work/err")"
+}
+expect_status() { [[ $status == "$1" ]] || { cat "$work/err" >&2; fail "exit $status, expected $1"; }; }
+expect_err() {
+  grep -Eq -- "$1" "$work/err" || { cat "$work/err" >&2; fail "stderr does not match: $1"; }
+  ! grep -Eq 'AddressSanitizer|runtime error|terminate called|Segmentation' "$work/err" ||
+    fail "a crash or sanitizer report"
+}
+frames() { ls "$work/frames" | grep -c '^frame_'; }
+
+case $mode in
+  wall_crossing)
+    run grain_in_floor
+    expect_status 14
+    expect_err "guard wall-crossing at step 1, t = [0-9.e-]+ s, particle id [0-9]+ at \\(0\\.05, 0\\.05, -0\\.03[0-9]*\\) m"
+    expect_err "behind the boundary particles of wall 'wall0'"
+    expect_err "wrote the state at the guard as .*frames/frame_00001\\.h5"
+    [[ $(frames) == 2 ]] || fail "expected the first frame and the guard's frame, found $(frames)"
+    run grain_in_floor --set guards.action=warn
+    expect_status 0
+    expect_err "guard wall-crossing at step 1, .*\\(guards\\.action: warn, so the run goes on\\)"
+    expect_err "done with warnings: .* [1-9][0-9]* wall crossings"
+    ;;
+  left_domain)
+    run small_floor
+    expect_status 11
+    expect_err "guard left-domain at step [0-9]+, t = [0-9.e-]+ s, particle id [0-9]+ at \\([-0-9.e]+, [-0-9.e]+, -0\\.1[0-9]*\\) m"
+    expect_err "the particle left the domain box"
+    run small_floor --set guards.action=warn
+    expect_status 0
+    expect_err "guards \\(action: warn\\) so far: [1-9][0-9]* particles removed \\(left-domain\\)"
+    expect_err "done with warnings: [^0-9]*[1-9][0-9]* particles removed"
+    # The XDMF series gives each frame its own particle count: the first and the last differ.
+    counts=$(grep -o 'Dimensions="[0-9]* 3"' "$work/frames/frames.xdmf" | sort -u | wc -l)
+    ((counts >= 2)) || fail "frames.xdmf gives every frame the same particle count"
+    "$bin/sphpost" "$work/frames" -o "$work/post" --no-plots -q >"$work/post.log" 2>&1 ||
+      { cat "$work/post.log" >&2; fail "sphpost does not read frames with sand removed"; }
+    ;;
+  *) fail "unknown mode" ;;
+esac
+echo "ok: $mode"

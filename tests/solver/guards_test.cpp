@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: Apache-2.0
+// The run guards on small hand-built scenes (issue 5): a floor of three staggered layers of
+// boundary particles (as sphprep lays them, normal +z) under a few sand particles.
+//   - a grain inside the layers trips wall-crossing (exit code 14) at step 1, with its id;
+//   - sand resting on the floor, and a grain falling just past the floor's rim (below the
+//     rim particles' plane and within dp/2 of one's normal line), do not trip it;
+//   - guards.action: warn counts a wall crossing and a density outside the band and goes on,
+//     and removes a grain that left the domain; NaN always stops.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "scree/core/particle_set.h"
+#include "scree/core/run_parameters.h"
+#include "scree/solver/guards.h"
+#include "scree/solver/solver.h"
+
+namespace scree::solver {
+namespace {
+
+constexpr double kDp = 0.01;
+
+RunParameters parameters(const char* action) {
+  RunParameters p;
+  p.case_name = "guards_test";
+  p.particle_spacing = kDp;
+  p.material.density = 2600;
+  p.material.youngs_modulus = 5e6;
+  p.material.poisson_ratio = 0.3;
+  p.material.friction_angle = 0.5;
+  p.pressure_model = "elastic";
+  p.gravity = {0, 0, -9.81};
+  p.domain_min = {-0.2, -0.2, -0.2};
+  p.domain_max = {0.2, 0.2, 0.2};
+  p.density_band = 0.5;
+  p.guard_action = action;
+  p.wall_names = {"floor"};
+  resolveBulkModulus(p);
+  return p;
+}
+
+void add(ParticleSet& s, double x, double y, double z, ParticleKind kind) {
+  const std::size_t i = s.size();
+  s.resize(i + 1);
+  s.f64(field::kPosition, 0)[i] = x;
+  s.f64(field::kPosition, 1)[i] = y;
+  s.f64(field::kPosition, 2)[i] = z;
+  s.f64(field::kDensity)[i] = 2600;
+  s.f64(field::kMass)[i] = 2600 * kDp * kDp * kDp;
+  s.i32(field::kKind)[i] = kind;
+  s.i32(field::kWallId)[i] = kind == kSand ? -1 : 0;
+  if (kind == kWall) s.f64(field::kNormal, 2)[i] = 1.0;
+  s.i32(field::kId)[i] = static_cast<std::int32_t>(i);
+}
+
+// A square floor of 12 x 12 lattice points, surface at z = 0, layers at -(l + 1/2) dp with
+// every other layer shifted by dp/2 (primitives.cpp), and a 4 x 4 x 2 block of sand on it.
+ParticleSet floorScene() {
+  ParticleSet s;
+  addStandardFields(s);
+  for (int l = 0; l < 3; ++l) {
+    const double shift = (l % 2) ? 0.5 * kDp : 0.0;
+    for (int j = -6; j < 6; ++j)
+      for (int i = -6; i < 6; ++i)
+        add(s, (i + 0.5) * kDp + shift, (j + 0.5) * kDp + shift, -(l + 0.5) * kDp, kWall);
+  }
+  for (int k = 0; k < 2; ++k)
+    for (int j = -2; j < 2; ++j)
+      for (int i = -2; i < 2; ++i) add(s, (i + 0.5) * kDp, (j + 0.5) * kDp, (k + 0.5) * kDp, kSand);
+  return s;
+}
+
+TEST(Guards, GrainInsideTheWallLayersTripsWallCrossing) {
+  ParticleSet s = floorScene();
+  // In the hole of the shifted second layer, right under a first-layer particle.
+  const auto id = static_cast<long>(s.size());
+  add(s, 3.5 * kDp, 3.5 * kDp, -1.5 * kDp, kSand);
+  Solver solver(parameters("stop"), s);
+  try {
+    solver.step();
+    FAIL() << "no guard tripped";
+  } catch (const GuardError& e) {
+    EXPECT_EQ(e.kind(), GuardKind::kWallCrossing) << e.what();
+    EXPECT_EQ(e.exitCode(), 14);
+    EXPECT_EQ(e.particleId(), id);
+    EXPECT_EQ(e.step(), 1);
+    const std::string what = e.what();
+    EXPECT_NE(what.find("guard wall-crossing at step 1"), std::string::npos) << what;
+    EXPECT_NE(what.find("behind the boundary particles of wall 'floor'"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("particle id " + std::to_string(id) + " at (0.035"), std::string::npos)
+        << what;
+  }
+}
+
+TEST(Guards, SandOnTheFloorAndAGrainPastTheRimDoNotTrip) {
+  ParticleSet s = floorScene();
+  // Past the rim (the shifted second layer reaches furthest, to x = 6.5 dp), 0.7 dp below
+  // that layer's plane and 0.3 dp from its rim particle's normal line: behind that particle
+  // by (a) of the criterion (solver_guards.cpp), but beside the wall, not in it.
+  add(s, 6.8 * kDp, 1.0 * kDp, -2.2 * kDp, kSand);
+  Solver solver(parameters("stop"), s);
+  for (int k = 0; k < 40; ++k) EXPECT_NO_THROW(solver.step()) << "step " << k + 1;
+  EXPECT_EQ(solver.guardWarnings().total(), 0);
+}
+
+TEST(Guards, WarnCountsAWallCrossingAndGoesOn) {
+  ParticleSet s = floorScene();
+  add(s, 3.5 * kDp, 3.5 * kDp, -1.5 * kDp, kSand);
+  Solver solver(parameters("warn"), s);
+  EXPECT_NO_THROW(solver.step());
+  EXPECT_EQ(solver.guardWarnings().wall_crossings, 1);
+  EXPECT_EQ(solver.guardWarnings().removed, 0);
+}
+
+TEST(Guards, DensityBandStopsOrWarns) {
+  for (const char* action : {"stop", "warn"}) {
+    ParticleSet s = floorScene();
+    RunParameters p = parameters(action);
+    p.density_band = 0.1;
+    add(s, 0.6 * kDp, 0.5 * kDp, 0.5 * kDp, kSand);  // 0.1 dp from a grain: both sum > 1.1 rho0
+    Solver solver(p, s);
+    if (std::string(action) == "stop") {
+      try {
+        solver.step();
+        FAIL() << "no guard tripped";
+      } catch (const GuardError& e) {
+        EXPECT_EQ(e.kind(), GuardKind::kDensityRunaway) << e.what();
+        EXPECT_EQ(e.exitCode(), 13);
+      }
+    } else {
+      EXPECT_NO_THROW(solver.step());
+      EXPECT_GT(solver.guardWarnings().density, 0);
+    }
+  }
+}
+
+TEST(Guards, WarnRemovesAGrainThatLeftTheDomain) {
+  ParticleSet s = floorScene();
+  const std::size_t before = s.size() + 1;
+  add(s, 0.05, 0.05, 0.1999, kSand);
+  s.f64(field::kVelocity, 2)[s.size() - 1] = 1.0;  // leaves through the top in a few steps
+  double mass = 0;
+  for (double m : s.f64(field::kMass)) mass += m;
+  {
+    ParticleSet copy = s;
+    Solver stop(parameters("stop"), copy);
+    EXPECT_THROW(
+        {
+          for (int k = 0; k < 20; ++k) stop.step();
+        },
+        GuardError);
+  }
+  Solver solver(parameters("warn"), s);
+  for (int k = 0; k < 20; ++k) solver.step();
+  EXPECT_EQ(solver.guardWarnings().removed, 1);
+  EXPECT_EQ(s.size(), before - 1);
+  double after = 0;
+  for (double m : s.f64(field::kMass)) after += m;
+  EXPECT_NEAR(after, mass - 2600 * kDp * kDp * kDp, 1e-12);
+  solver.updateDerivedFields();  // a frame after the removal reads consistent fields
+  EXPECT_EQ(s.f64(field::kPressure).size(), s.size());
+}
+
+TEST(Guards, NotFiniteStopsEvenWhenWarning) {
+  ParticleSet s = floorScene();
+  s.f64(field::kVelocity, 0)[s.size() - 1] = std::numeric_limits<double>::quiet_NaN();
+  Solver solver(parameters("warn"), s);
+  try {
+    solver.checkGuards();
+    FAIL() << "no guard tripped";
+  } catch (const GuardError& e) {
+    EXPECT_EQ(e.kind(), GuardKind::kNotFinite) << e.what();
+    EXPECT_EQ(e.exitCode(), 10);
+  }
+}
+
+}  // namespace
+}  // namespace scree::solver
