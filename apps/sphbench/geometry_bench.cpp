@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // bench_geometry: the geometry figures of issue 3 on one core (no threads are used).
-//   inside tests per second against a ~10k-triangle mesh (target 1e6/s), single points and
-//   lattice lines; closest-point queries per second; the time to make ~1e6 fill particles
-//   (target < 30 s) and the wall band of the same mesh.
+//   inside tests per second against a ~10k-triangle mesh (target 1e6/s), single points in its
+//   box and near its surface, and lattice lines; closest-point queries per second; the time to make
+//   ~1e6 fill particles (target < 30 s) and the wall band of the same mesh.
 // Usage: bench_geometry [--fill-particles N] [--queries N]
 #include <chrono>
 #include <cmath>
@@ -64,6 +64,41 @@ int main(int argc, char** argv) {
       static_cast<double>(queries) / inside_s, queries,
       100.0 * static_cast<double>(inside) / static_cast<double>(queries),
       100.0 * (4.0 / 3.0 * std::numbers::pi) / (8 * 1.05 * 1.05 * 1.05));
+
+  // Near the surface: radii within 2 % of R, where no grid cell is free of the surface and
+  // every test is a vote (the points a wall band asks about).
+  std::uniform_real_distribution<double> shell(0.98 * radius, 1.02 * radius);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Vec3> near(points.size());
+  for (auto& p : near) {
+    Vec3 d{};
+    double n2 = 0;
+    do {
+      d = {unit(rng), unit(rng), unit(rng)};
+      n2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    } while (n2 > 1.0 || n2 < 1e-6);
+    const double r = shell(rng) / std::sqrt(n2);
+    p = {r * d[0], r * d[1], r * d[2]};
+  }
+  t0 = Clock::now();
+  long near_inside = 0, near_wrong = 0;
+  for (const auto& p : near) {
+    near_inside += query.inside(p) ? 1 : 0;
+  }
+  const double near_s = secondsSince(t0);
+  // Checked against the polyhedron's own closest-feature side (its faces lie inside the round
+  // sphere, so the exact sphere is no reference within 2 % of R).
+  for (const auto& p : near) {
+    const ClosestPoint c = query.closest(p);
+    double along = 0;
+    for (int k = 0; k < 3; ++k) along += (p[k] - c.point[k]) * c.pseudo_normal[k];
+    if (query.inside(p) != (along < 0)) ++near_wrong;
+  }
+  std::printf(
+      "inside near the surface (|r - R| < 0.02 R, every test a vote): %.3g tests/s (%.1f %% "
+      "inside; %ld of %ld disagree with the closest face's side)\n",
+      static_cast<double>(queries) / near_s,
+      100.0 * static_cast<double>(near_inside) / static_cast<double>(queries), near_wrong, queries);
 
   t0 = Clock::now();
   double sum = 0;

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace scree::geometry {
@@ -58,8 +59,15 @@ struct MeshQuery::Impl {
   static constexpr int kCellsPerAxis = 64;
   enum CellState : std::int8_t { kUnknown = 0, kOutside = 1, kInside = 2 };
   std::vector<std::int8_t> cells;
+  // The triangles (indices into `triangles`) whose box, grown by a cell's hundredth, touches
+  // each cell, in compressed rows: those of cell c are cell_triangles[cell_first[c] ..
+  // cell_first[c + 1]).
+  std::vector<std::uint32_t> cell_first, cell_triangles;
   Vec3 cell_size{};
   void buildCellGrid(const MeshQuery& query);
+  // Parity vote of the segment from p along +axis to the nearest cell of known state (or out
+  // of the box): true if it says inside.
+  bool segmentSaysInside(const Vec3& p, int axis, std::vector<double>& t) const;
   int cellIndex(double x, int axis) const {
     const int i = static_cast<int>((x - lo[axis]) / cell_size[axis]);
     return std::clamp(i, 0, kCellsPerAxis - 1);
@@ -73,18 +81,38 @@ void MeshQuery::Impl::buildCellGrid(const MeshQuery& query) {
   constexpr int n = kCellsPerAxis;
   for (int a = 0; a < 3; ++a) cell_size[a] = std::max((hi[a] - lo[a]) / n, 1e-300);
   std::vector<char> touched(static_cast<std::size_t>(n) * n * n, 0);
-  for (const auto& t : triangles) {
-    int from[3], to[3];
-    for (int a = 0; a < 3; ++a) {
-      const double tlo = std::min({t[0][a], t[1][a], t[2][a]});
-      const double thi = std::max({t[0][a], t[1][a], t[2][a]});
-      // Grown by a cell's hundredth: a face lying on a cell boundary touches both cells.
-      from[a] = cellIndex(tlo - 0.01 * cell_size[a], a);
-      to[a] = cellIndex(thi + 0.01 * cell_size[a], a);
+  cell_first.assign(touched.size() + 1, 0);
+  // Two passes over the triangles' cell boxes: count per cell, then fill the rows.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::uint32_t ti = 0; ti < triangles.size(); ++ti) {
+      const auto& t = triangles[ti];
+      int from[3], to[3];
+      for (int a = 0; a < 3; ++a) {
+        const double tlo = std::min({t[0][a], t[1][a], t[2][a]});
+        const double thi = std::max({t[0][a], t[1][a], t[2][a]});
+        // Grown by a cell's hundredth: a face lying on a cell boundary touches both cells.
+        from[a] = cellIndex(tlo - 0.01 * cell_size[a], a);
+        to[a] = cellIndex(thi + 0.01 * cell_size[a], a);
+      }
+      for (int k = from[2]; k <= to[2]; ++k)
+        for (int j = from[1]; j <= to[1]; ++j)
+          for (int i = from[0]; i <= to[0]; ++i) {
+            const std::size_t c = flat(i, j, k);
+            touched[c] = 1;
+            if (pass == 0)
+              ++cell_first[c + 1];
+            else
+              cell_triangles[cell_first[c]++] = ti;
+          }
     }
-    for (int k = from[2]; k <= to[2]; ++k)
-      for (int j = from[1]; j <= to[1]; ++j)
-        for (int i = from[0]; i <= to[0]; ++i) touched[flat(i, j, k)] = 1;
+    if (pass == 0) {
+      for (std::size_t c = 0; c < touched.size(); ++c) cell_first[c + 1] += cell_first[c];
+      cell_triangles.resize(cell_first.back());
+    } else {
+      // Each row's start was advanced to its end: shift back by one row.
+      for (std::size_t c = touched.size(); c > 0; --c) cell_first[c] = cell_first[c - 1];
+      cell_first[0] = 0;
+    }
   }
   // Cell centres classified by the crossings of the grid lines along x, y and z through
   // them (a line with an odd count abstains); a cell is known only if no vote disagrees.
@@ -166,6 +194,51 @@ MeshQuery::~MeshQuery() = default;
 
 const TriangleMesh& MeshQuery::mesh() const { return impl_->mesh; }
 
+bool MeshQuery::Impl::segmentSaysInside(const Vec3& p, int axis, std::vector<double>& t) const {
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  int idx[3] = {cellIndex(p[0], 0), cellIndex(p[1], 1), cellIndex(p[2], 2)};
+  t.clear();
+  bool end_inside = false;
+  double end = 0;
+  for (;; ++idx[axis]) {
+    if (idx[axis] == kCellsPerAxis) {
+      end = std::numeric_limits<double>::infinity();  // out of the box: outside
+      break;
+    }
+    const std::size_t c = flat(idx[0], idx[1], idx[2]);
+    if (cells[c] != kUnknown) {
+      end_inside = cells[c] == kInside;
+      end = lo[axis] + (idx[axis] + 0.5) * cell_size[axis];  // the known cell's centre
+      break;
+    }
+    for (std::uint32_t r = cell_first[c]; r < cell_first[c + 1]; ++r) {
+      // Where the line through p along axis meets the triangle, from its 2-D barycentric
+      // coordinates in the (u, v) plane (as lineCrossings); a triangle seen edge-on is none.
+      const auto& tri = triangles[cell_triangles[r]];
+      const auto &a = tri[0], &b = tri[1], &cc = tri[2];
+      const double det = (b[u] - a[u]) * (cc[v] - a[v]) - (cc[u] - a[u]) * (b[v] - a[v]);
+      if (det == 0) continue;
+      const double pu = p[u] - a[u], pv = p[v] - a[v];
+      const double l1 = (pu * (cc[v] - a[v]) - (cc[u] - a[u]) * pv) / det;
+      const double l2 = ((b[u] - a[u]) * pv - pu * (b[v] - a[v])) / det;
+      const double l0 = 1.0 - l1 - l2;
+      constexpr double kSlack = 1e-12;
+      if (l0 < -kSlack || l1 < -kSlack || l2 < -kSlack) continue;
+      const double x = l0 * a[axis] + l1 * b[axis] + l2 * cc[axis];
+      // Counted in the one cell that holds the crossing (a triangle is listed in every cell
+      // its box touches), and only ahead of p.
+      if (x <= p[axis] || cellIndex(x, axis) != idx[axis]) continue;
+      t.push_back(x);
+    }
+  }
+  std::sort(t.begin(), t.end());
+  // A line through an edge shared by two triangles meets both at one place: one crossing.
+  std::size_t crossings = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] < end && (i == 0 || t[i] - t[i - 1] > merge_tolerance)) ++crossings;
+  return end_inside != (crossings % 2 == 1);
+}
+
 bool MeshQuery::inside(const Vec3& p) const {
   if (impl_->triangles.empty()) return false;
   const Impl& m = *impl_;
@@ -174,20 +247,19 @@ bool MeshQuery::inside(const Vec3& p) const {
   const std::int8_t cell =
       m.cells[m.flat(m.cellIndex(p[0], 0), m.cellIndex(p[1], 1), m.cellIndex(p[2], 2))];
   if (cell != Impl::kUnknown) return cell == Impl::kInside;
-  // Directions near the axes, tilted by irrational-looking amounts so that no ray from a
-  // lattice point runs along a lattice-aligned face or through its edges.
-  static const Kernel::Vector_3 directions[3] = {{1.0, 0.01234567, 0.02345671},
-                                                 {0.03141593, 1.0, -0.01732051},
-                                                 {-0.02236068, 0.02645751, 1.0}};
-  const Kernel::Point_3 origin(p[0], p[1], p[2]);
-  int odd = 0;
-  for (int r = 0; r < 3; ++r) {
-    const Kernel::Ray_3 ray(origin, directions[r]);
-    odd += static_cast<int>(impl_->tree.number_of_intersected_primitives(ray) % 2);
-    if (odd == 2) return true;
-    if (odd == 0 && r == 1) return false;
+  // Near the surface: a vote of three segments from p along +x, +y and +z, each to the first
+  // cell of known state on its way, counting the crossings of the triangles listed in the
+  // cells it passes (a few per cell, where a ray down the AABB tree visits many nodes); the
+  // parity of the crossings against the known cell's state is the segment's answer. A small
+  // hole or a crack flips at most the segment that passes it, and the two others outvote it.
+  thread_local std::vector<double> t;
+  int yes = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    yes += m.segmentSaysInside(p, axis, t) ? 1 : 0;
+    if (yes == 2) return true;
+    if (yes == 0 && axis == 1) return false;
   }
-  return odd >= 2;
+  return yes >= 2;
 }
 
 ClosestPoint MeshQuery::closest(const Vec3& p) const {
