@@ -157,6 +157,12 @@ TriangleMesh loadMeshPart(const ConfigNode& part, double dp, MeshPartReport& rep
 }
 
 std::vector<LatticePoint> latticeInsideMesh(const MeshQuery& query, double dp) {
+  Lattice cubic;
+  cubic.dp = dp;
+  return latticeInsideMesh(query, cubic);
+}
+
+std::vector<LatticePoint> latticeInsideMesh(const MeshQuery& query, const Lattice& lattice) {
   const TriangleMesh& mesh = query.mesh();
   Vec3 lo = mesh.vertices.at(0), hi = lo;
   for (const auto& v : mesh.vertices)
@@ -164,11 +170,12 @@ std::vector<LatticePoint> latticeInsideMesh(const MeshQuery& query, double dp) {
       lo[a] = std::min(lo[a], v[a]);
       hi[a] = std::max(hi[a], v[a]);
     }
-  long first[3], count[3];
+  std::array<long, 3> first{}, last{};
+  lattice.indexRange(lo, hi, first, last);
+  long count[3];
   double total = 1;
   for (int a = 0; a < 3; ++a) {
-    first[a] = firstIndex(lo[a], dp);
-    count[a] = lastIndex(hi[a], dp) - first[a] + 1;
+    count[a] = last[a] - first[a] + 1;
     total *= static_cast<double>(count[a]);
   }
   if (total > kMaxFillLatticePoints)
@@ -179,28 +186,38 @@ std::vector<LatticePoint> latticeInsideMesh(const MeshQuery& query, double dp) {
   auto flat = [&](long i, long j, long k) {
     return static_cast<std::size_t>((k * count[1] + j) * count[0] + i);
   };
+  auto siteOf = [&](const long idx[3]) {
+    return lattice.site(first[0] + idx[0], first[1] + idx[1], first[2] + idx[2]);
+  };
   std::vector<double> crossings;
   for (int axis = 0; axis < 3; ++axis) {
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-    for (long iv = 0; iv < count[v]; ++iv)
-      for (long iu = 0; iu < count[u]; ++iu) {
-        Vec3 origin{};
-        origin[u] = site(first[u] + iu, dp);
-        origin[v] = site(first[v] + iv, dp);
-        query.lineCrossings(origin, axis, crossings);
-        if (crossings.size() % 2) continue;  // passes a hole or grazes an edge: abstain
-        std::size_t passed = 0;
-        for (long ia = 0; ia < count[axis]; ++ia) {
-          const double x = site(first[axis] + ia, dp);
-          while (passed < crossings.size() && crossings[passed] < x) ++passed;
+    // A lattice line along axis: the sites whose other two indices are fixed and whose index
+    // on axis steps by the lattice's stride (every site on the cubic lattice; every other row
+    // or layer of an hcp lattice, whose rows and layers are shifted).
+    const long stride = lattice.stride(axis);
+    for (long parity = 0; parity < stride; ++parity)
+      for (long iv = 0; iv < count[v]; ++iv)
+        for (long iu = 0; iu < count[u]; ++iu) {
           long idx[3];
-          idx[axis] = ia;
+          idx[axis] = parity;
           idx[u] = iu;
           idx[v] = iv;
-          std::uint8_t& vote = votes[flat(idx[0], idx[1], idx[2])];
-          vote = static_cast<std::uint8_t>(vote + 0x10 + (passed % 2));
+          const Vec3 start = siteOf(idx);
+          Vec3 origin{};
+          origin[u] = start[u];
+          origin[v] = start[v];
+          query.lineCrossings(origin, axis, crossings);
+          if (crossings.size() % 2) continue;  // passes a hole or grazes an edge: abstain
+          std::size_t passed = 0;
+          for (long ia = parity; ia < count[axis]; ia += stride) {
+            idx[axis] = ia;
+            const double x = siteOf(idx)[axis];
+            while (passed < crossings.size() && crossings[passed] < x) ++passed;
+            std::uint8_t& vote = votes[flat(idx[0], idx[1], idx[2])];
+            vote = static_cast<std::uint8_t>(vote + 0x10 + (passed % 2));
+          }
         }
-      }
   }
   std::vector<LatticePoint> out;
   for (long k = 0; k < count[2]; ++k)
@@ -208,7 +225,8 @@ std::vector<LatticePoint> latticeInsideMesh(const MeshQuery& query, double dp) {
       for (long i = 0; i < count[0]; ++i) {
         const std::uint8_t vote = votes[flat(i, j, k)];
         const int cast = vote >> 4, yes = vote & 0x0f;
-        const Vec3 p{site(first[0] + i, dp), site(first[1] + j, dp), site(first[2] + k, dp)};
+        const long idx[3] = {i, j, k};
+        const Vec3 p = siteOf(idx);
         // Where every line through the point passed a hole, ask the three-ray vote.
         const bool in = cast > 0 ? 2 * yes > cast : query.inside(p);
         if (in) out.push_back({p, {0, 0, 0}});
@@ -329,6 +347,12 @@ std::vector<LatticePoint> latticeWallBand(const MeshQuery& query, double dp, int
 
 std::vector<LatticePoint> meshFillPoints(const ConfigNode& fill, double dp,
                                          MeshPartReport& report) {
+  Lattice lattice;
+  return meshFillPoints(fill, dp, Packing::cubic, {0, 0, 1}, lattice, report);
+}
+
+std::vector<LatticePoint> meshFillPoints(const ConfigNode& fill, double dp, Packing default_packing,
+                                         const Vec3& up, Lattice& lattice, MeshPartReport& report) {
   const TriangleMesh mesh = loadMeshPart(fill, dp, report);
   if (!report.check.closed())
     fill.fail("file", report.file + ": a fill needs a closed mesh, but this one is open: " +
@@ -338,9 +362,14 @@ std::vector<LatticePoint> meshFillPoints(const ConfigNode& fill, double dp,
                                      " non-manifold edges"
                                : std::string()) +
                           ". Close the holes in the CAD tool (repair: true does not fill holes)");
+  report.lowest_height = std::numeric_limits<double>::max();
+  for (const auto& v : mesh.vertices)
+    report.lowest_height =
+        std::min(report.lowest_height, v[0] * up[0] + v[1] * up[1] + v[2] * up[2]);
+  lattice = fillLattice(fill, default_packing, dp, report.check.box_min);
   const MeshQuery query(mesh);
   try {
-    return latticeInsideMesh(query, dp);
+    return latticeInsideMesh(query, lattice);
   } catch (const InputError&) {
     throw;
   } catch (const Error& e) {

@@ -2,6 +2,7 @@
 #include "scree/geometry/primitives.h"
 
 #include <cmath>
+#include <tuple>
 
 #include "scree/core/config.h"
 
@@ -23,44 +24,92 @@ std::array<double, 3> normalised(double x, double y, double z) {
 
 }  // namespace
 
-std::vector<LatticePoint> fillPoints(const ConfigNode& f, double dp) {
+std::array<double, 3> Lattice::site(long i, long j, long k) const {
+  if (packing == Packing::cubic)
+    return {geometry::site(i, dp), geometry::site(j, dp), geometry::site(k, dp)};
+  const double b = dp * std::sqrt(3.0) / 2, c = dp * std::sqrt(2.0 / 3.0);
+  const long odd_layer = k & 1, shifted_row = (j + k) & 1;
+  return {origin[0] + (static_cast<double>(i) + 0.25 + 0.5 * static_cast<double>(shifted_row)) * dp,
+          origin[1] + (static_cast<double>(j) + (1.0 + static_cast<double>(odd_layer)) / 3.0) * b,
+          origin[2] + (static_cast<double>(k) + 0.5) * c};
+}
+
+void Lattice::indexRange(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
+                         std::array<long, 3>& first, std::array<long, 3>& last) const {
+  if (packing == Packing::cubic) {
+    for (int a = 0; a < 3; ++a) std::tie(first[a], last[a]) = range(lo[a], hi[a], dp);
+    return;
+  }
+  const double spacing[3] = {dp, dp * std::sqrt(3.0) / 2, dp * std::sqrt(2.0 / 3.0)};
+  for (int a = 0; a < 3; ++a) {
+    first[a] = static_cast<long>(std::floor((lo[a] - origin[a]) / spacing[a])) - 1;
+    last[a] = static_cast<long>(std::ceil((hi[a] - origin[a]) / spacing[a])) + 1;
+  }
+}
+
+double Lattice::volumePerSite() const {
+  return packing == Packing::cubic ? dp * dp * dp : dp * dp * dp / std::sqrt(2.0);
+}
+
+double Lattice::layerSpacing() const {
+  return packing == Packing::cubic ? dp : dp * std::sqrt(2.0 / 3.0);
+}
+
+Packing casePacking(const ConfigNode& root) {
+  return root.choice("packing", {"cubic", "hcp"}, "cubic") == "hcp" ? Packing::hcp : Packing::cubic;
+}
+
+Lattice fillLattice(const ConfigNode& fill, Packing default_packing, double dp,
+                    const std::array<double, 3>& lo) {
+  Lattice lattice;
+  lattice.dp = dp;
+  lattice.packing = default_packing;
+  if (fill.has("packing"))
+    lattice.packing =
+        fill.choice("packing", {"cubic", "hcp"}) == "hcp" ? Packing::hcp : Packing::cubic;
+  if (lattice.packing == Packing::hcp) lattice.origin = lo;
+  return lattice;
+}
+
+std::vector<LatticePoint> fillPoints(const ConfigNode& f, double dp, Packing default_packing,
+                                     Lattice& lattice) {
   const std::string shape = f.choice("shape", {"box", "cylinder", "mesh"});
   std::vector<LatticePoint> out;
   // Points on the boundary of the shape belong to it within this tolerance, so a box of
   // exactly 20 dp holds 20 layers, not 19 or 21 through round-off.
   const double eps = 1e-9 * dp;
+  std::array<double, 3> lo{}, hi{};
+  std::array<double, 3> c{};
+  double r = 0, h = 0;
   if (shape == "box") {
-    const auto lo = f.vector3("min", dim::kLength);
-    const auto hi = f.vector3("max", dim::kLength);
+    lo = f.vector3("min", dim::kLength);
+    hi = f.vector3("max", dim::kLength);
     for (int a = 0; a < 3; ++a)
       if (!(hi[a] > lo[a])) f.fail("max", "a box's max must exceed its min on every axis");
-    const auto [i0, i1] = range(lo[0], hi[0], dp);
-    const auto [j0, j1] = range(lo[1], hi[1], dp);
-    const auto [k0, k1] = range(lo[2], hi[2], dp);
-    for (long k = k0; k <= k1; ++k)
-      for (long j = j0; j <= j1; ++j)
-        for (long i = i0; i <= i1; ++i) {
-          const double x = site(i, dp), y = site(j, dp), z = site(k, dp);
-          if (x > lo[0] - eps && x < hi[0] + eps && y > lo[1] - eps && y < hi[1] + eps &&
-              z > lo[2] - eps && z < hi[2] + eps)
-            out.push_back({{x, y, z}, {0, 0, 0}});
-        }
   } else {
-    const auto c = f.vector3("center", dim::kLength);
-    const double r = f.quantity("radius", dim::kLength, Bounds::positive());
-    const double h = f.quantity("height", dim::kLength, Bounds::positive());
-    const auto [i0, i1] = range(c[0] - r, c[0] + r, dp);
-    const auto [j0, j1] = range(c[1] - r, c[1] + r, dp);
-    const auto [k0, k1] = range(c[2], c[2] + h, dp);
-    for (long k = k0; k <= k1; ++k)
-      for (long j = j0; j <= j1; ++j)
-        for (long i = i0; i <= i1; ++i) {
-          const double x = site(i, dp), y = site(j, dp), z = site(k, dp);
-          const double rx = x - c[0], ry = y - c[1];
-          if (rx * rx + ry * ry < r * r + eps && z > c[2] - eps && z < c[2] + h + eps)
-            out.push_back({{x, y, z}, {0, 0, 0}});
-        }
+    c = f.vector3("center", dim::kLength);
+    r = f.quantity("radius", dim::kLength, Bounds::positive());
+    h = f.quantity("height", dim::kLength, Bounds::positive());
+    lo = {c[0] - r, c[1] - r, c[2]};
+    hi = {c[0] + r, c[1] + r, c[2] + h};
   }
+  lattice = fillLattice(f, default_packing, dp, lo);
+  std::array<long, 3> first{}, last{};
+  lattice.indexRange(lo, hi, first, last);
+  for (long k = first[2]; k <= last[2]; ++k)
+    for (long j = first[1]; j <= last[1]; ++j)
+      for (long i = first[0]; i <= last[0]; ++i) {
+        const auto [x, y, z] = lattice.site(i, j, k);
+        bool in = false;
+        if (shape == "box") {
+          in = x > lo[0] - eps && x < hi[0] + eps && y > lo[1] - eps && y < hi[1] + eps &&
+               z > lo[2] - eps && z < hi[2] + eps;
+        } else {
+          const double rx = x - c[0], ry = y - c[1];
+          in = rx * rx + ry * ry < r * r + eps && z > c[2] - eps && z < c[2] + h + eps;
+        }
+        if (in) out.push_back({{x, y, z}, {0, 0, 0}});
+      }
   return out;
 }
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "scree/core/config.h"
@@ -84,6 +86,84 @@ bool onLattice(const LatticePoint& p, double dp) {
   return true;
 }
 
+// The lowest point of a primitive fill's volume along `up` (box corners; a vertical cylinder's
+// lowest rim point).
+double lowestHeight(const ConfigNode& f, const Vec3& up) {
+  if (f.string("shape") == "box") {
+    const auto lo = f.vector3("min", dim::kLength), hi = f.vector3("max", dim::kLength);
+    double lowest = std::numeric_limits<double>::max();
+    for (int corner = 0; corner < 8; ++corner) {
+      double h = 0;
+      for (int a = 0; a < 3; ++a) h += ((corner >> a) & 1 ? hi[a] : lo[a]) * up[a];
+      lowest = std::min(lowest, h);
+    }
+    return lowest;
+  }
+  const auto c = f.vector3("center", dim::kLength);
+  const double r = f.quantity("radius", dim::kLength, Bounds::positive());
+  const double h = f.quantity("height", dim::kLength, Bounds::positive());
+  return c[0] * up[0] + c[1] * up[1] + c[2] * up[2] + std::min(0.0, h * up[2]) -
+         r * std::hypot(up[0], up[1]);
+}
+
+// A fill on its way into the scene: its points, lattice and report, before sand that
+// overlaps a wall's layers is taken out.
+struct PendingFill {
+  ConfigNode node;
+  std::string name;
+  std::vector<LatticePoint> points;
+  Lattice lattice;
+  std::optional<double> total_mass;
+  std::vector<std::string> details;
+};
+
+// Removes the sand closer than `clearance` to any wall particle: such sand sits inside the
+// wall's layers (a fill overlapping a wall, or an hcp fill against a wall on the cubic
+// lattice) and two particles that close would blow the summed density up at the start.
+// Returns the count removed per fill.
+std::vector<std::size_t> removeSandInWalls(std::vector<PendingFill>& fills,
+                                           const std::vector<LatticePoint>& wall_points,
+                                           double clearance) {
+  std::vector<std::size_t> removed(fills.size(), 0);
+  if (wall_points.empty()) return removed;
+  auto cell = [&](const Vec3& p) {
+    std::array<long, 3> c{};
+    for (int a = 0; a < 3; ++a) c[a] = static_cast<long>(std::floor(p[a] / clearance));
+    return c;
+  };
+  auto key = [](const std::array<long, 3>& c) {
+    return (static_cast<std::uint64_t>(c[0] + (1L << 20)) << 42) ^
+           (static_cast<std::uint64_t>(c[1] + (1L << 20)) << 21) ^
+           static_cast<std::uint64_t>(c[2] + (1L << 20));
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
+  for (std::uint32_t w = 0; w < wall_points.size(); ++w)
+    cells[key(cell(wall_points[w].position))].push_back(w);
+  const double c2 = clearance * clearance;
+  for (std::size_t f = 0; f < fills.size(); ++f) {
+    const std::size_t before = fills[f].points.size();
+    std::erase_if(fills[f].points, [&](const LatticePoint& p) {
+      const auto c = cell(p.position);
+      for (long dk = -1; dk <= 1; ++dk)
+        for (long dj = -1; dj <= 1; ++dj)
+          for (long di = -1; di <= 1; ++di) {
+            const auto found = cells.find(key({c[0] + di, c[1] + dj, c[2] + dk}));
+            if (found == cells.end()) continue;
+            for (const std::uint32_t w : found->second) {
+              const Vec3& q = wall_points[w].position;
+              const double d2 = (p.position[0] - q[0]) * (p.position[0] - q[0]) +
+                                (p.position[1] - q[1]) * (p.position[1] - q[1]) +
+                                (p.position[2] - q[2]) * (p.position[2] - q[2]);
+              if (d2 < c2) return true;
+            }
+          }
+      return false;
+    });
+    removed[f] = before - fills[f].points.size();
+  }
+  return removed;
+}
+
 }  // namespace
 
 BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
@@ -92,30 +172,60 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
   const double dp = params.particle_spacing;
   const double rho0 = params.material.density;
   const int default_layers = static_cast<int>(std::ceil(params.kernelSupportRadius() / dp - 1e-9));
+  const Packing default_packing = casePacking(root);
+  const auto& g = params.gravity;
+  const double g_norm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  const Vec3 up = g_norm > 0 ? Vec3{-g[0] / g_norm, -g[1] / g_norm, -g[2] / g_norm} : Vec3{0, 0, 1};
 
-  double zmin = std::numeric_limits<double>::max(), zmax = std::numeric_limits<double>::lowest();
+  std::vector<PendingFill> fills;
+  std::vector<MeshPartReport> fill_reports;
   for (const ConfigNode& f : root.list("fills")) {
-    const std::string name = f.string("name", "fill" + std::to_string(scene.parts.size()));
+    PendingFill fill{f, {}, {}, {}, {}, {}};
+    fill.name = f.string("name", "fill" + std::to_string(fills.size()));
     MeshPartReport mesh_report;
     const bool mesh = isMeshPart(f);
-    const auto points = mesh ? meshFillPoints(f, dp, mesh_report) : fillPoints(f, dp);
-    if (points.empty())
-      f.fail("shape", "the fill '" + name + "' holds no lattice point at dp = " +
-                          std::to_string(dp) + " m: make it larger than dp or lower dp");
-    const double volume_mass = rho0 * dp * dp * dp;
-    const auto total = f.optionalQuantity("mass", dim::kMass, Bounds::positive());
-    const double m = total ? *total / static_cast<double>(points.size()) : volume_mass;
-    appendParticles(scene.particles, points, kSand, -1, m, rho0);
-    scene.parts.push_back({name, "fill", points.size(), m * static_cast<double>(points.size()),
-                           mesh ? reportLines(mesh_report) : std::vector<std::string>{}});
-    for (const auto& p : points) {
-      zmin = std::min(zmin, p.position[2] - 0.5 * dp);
-      zmax = std::max(zmax, p.position[2] + 0.5 * dp);
+    fill.points = mesh ? meshFillPoints(f, dp, default_packing, up, fill.lattice, mesh_report)
+                       : fillPoints(f, dp, default_packing, fill.lattice);
+    if (fill.lattice.packing == Packing::hcp)
+      mesh_report.notes.push_back("hexagonal close packing: " + std::to_string(dp) +
+                                  " m between neighbours, dp^3/sqrt(2) per particle");
+    // A hopper filled to a level: the sand up to `level` above the volume's lowest point,
+    // heights measured against gravity (so the free surface is level in the world).
+    if (const auto level = f.optionalQuantity("level", dim::kLength, Bounds::positive())) {
+      if (!(g_norm > 0))
+        f.fail("level",
+               "a fill to a level measures heights against gravity, but gravity is "
+               "zero: set gravity or remove 'level'");
+      const double lowest = mesh ? mesh_report.lowest_height : lowestHeight(f, up);
+      const double top = lowest + *level + 1e-9 * dp;
+      std::erase_if(fill.points, [&](const LatticePoint& p) {
+        return p.position[0] * up[0] + p.position[1] * up[1] + p.position[2] * up[2] > top;
+      });
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "filled to %.4g m above its lowest point (%.4g m along -g), free surface "
+                    "normal to g",
+                    *level, lowest);
+      mesh_report.notes.push_back(buf);
     }
+    if (fill.points.empty())
+      f.fail("shape", "the fill '" + fill.name + "' holds no lattice point at dp = " +
+                          std::to_string(dp) + " m: make it larger than dp or lower dp");
+    fill.total_mass = f.optionalQuantity("mass", dim::kMass, Bounds::positive());
+    if (mesh) {
+      fill.details = reportLines(mesh_report);
+    } else {
+      for (const auto& n : mesh_report.notes) fill.details.push_back(n);
+    }
+    fills.push_back(std::move(fill));
   }
-  scene.fill_bottom = zmin;
-  scene.fill_top = zmax;
 
+  struct PendingWall {
+    std::vector<LatticePoint> points;
+    int id;
+  };
+  std::vector<PendingWall> walls;
+  std::vector<PartSummary> wall_parts;
   if (root.has("walls")) {
     // Lattice points held by earlier walls: a mesh wall does not put a second particle on
     // them, nor a primitive wall on a mesh wall's (two particles at one place would break
@@ -154,10 +264,55 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
       const int id = static_cast<int>(params.wall_names.size());
       params.wall_names.push_back(name);
       const double m = rho0 * dp * dp * dp;
-      appendParticles(scene.particles, points, kWall, id, m, rho0);
-      scene.parts.push_back({name, "wall", points.size(), m * static_cast<double>(points.size()),
-                             mesh ? reportLines(mesh_report) : std::vector<std::string>{}});
+      wall_parts.push_back({name, "wall", points.size(), m * static_cast<double>(points.size()),
+                            mesh ? reportLines(mesh_report) : std::vector<std::string>{}});
+      walls.push_back({std::move(points), id});
     }
+  }
+
+  // Sand inside a wall's layers: closer to a wall particle than half the spacing (on one
+  // lattice sand and walls are dp apart or at one place).
+  {
+    std::vector<LatticePoint> all_walls;
+    for (const auto& w : walls) all_walls.insert(all_walls.end(), w.points.begin(), w.points.end());
+    const auto removed = removeSandInWalls(fills, all_walls, 0.5 * dp);
+    for (std::size_t f = 0; f < fills.size(); ++f) {
+      if (removed[f] == 0) continue;
+      const std::string text =
+          "fill '" + fills[f].name + "': " + std::to_string(removed[f]) +
+          " particles closer than dp/2 to a wall particle were removed (they lie in a wall's "
+          "layers" +
+          (fills[f].lattice.packing == Packing::hcp
+               ? std::string(", or an hcp fill meets a wall on the cubic lattice")
+               : std::string(": the fill overlaps a wall; move or shrink it")) +
+          ")";
+      log::warn(text);
+      fills[f].details.push_back("warning: " + text);
+      if (fills[f].points.empty())
+        fills[f].node.fail("shape", "every particle of the fill '" + fills[f].name +
+                                        "' lies in a wall's layers: the fill is inside a "
+                                        "wall; move it into the sand's space");
+    }
+  }
+
+  double zmin = std::numeric_limits<double>::max(), zmax = std::numeric_limits<double>::lowest();
+  for (auto& fill : fills) {
+    const double n = static_cast<double>(fill.points.size());
+    const double m = fill.total_mass ? *fill.total_mass / n : rho0 * fill.lattice.volumePerSite();
+    appendParticles(scene.particles, fill.points, kSand, -1, m, rho0);
+    scene.parts.push_back({fill.name, "fill", fill.points.size(), m * n, fill.details});
+    const double half = 0.5 * fill.lattice.layerSpacing();
+    for (const auto& p : fill.points) {
+      zmin = std::min(zmin, p.position[2] - half);
+      zmax = std::max(zmax, p.position[2] + half);
+    }
+  }
+  scene.fill_bottom = zmin;
+  scene.fill_top = zmax;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    appendParticles(scene.particles, walls[w].points, kWall, walls[w].id, rho0 * dp * dp * dp,
+                    rho0);
+    scene.parts.push_back(std::move(wall_parts[w]));
   }
 
   params.max_height = zmax - zmin;

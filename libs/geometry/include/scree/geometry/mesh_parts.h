@@ -32,6 +32,7 @@ struct MeshPartReport {
   std::vector<std::string> notes;     // reader notes, repairs made, defects left
   std::vector<std::string> warnings;  // also sent to the log by the scene builder
   std::string side;                   // walls only
+  double lowest_height = 0;           // fills: the lowest vertex's height along `up`, m
 };
 
 // Reads the keys of a `shape: mesh` part and returns the transformed mesh in metres, checked
@@ -42,7 +43,10 @@ TriangleMesh loadMeshPart(const ConfigNode& part, double dp, MeshPartReport& rep
 // aligned lattice lines through it along x, y and z (parity of the crossings before it; a
 // line with an odd number of crossings, which passes a hole, abstains), and is inside when
 // most of the votes cast say so: robust to small holes and to lines through edges.
+// The same on any fill lattice (an hcp lattice's lines run along x through every row, along
+// y through every other row, along z through every other layer).
 std::vector<LatticePoint> latticeInsideMesh(const MeshQuery& query, double dp);
+std::vector<LatticePoint> latticeInsideMesh(const MeshQuery& query, const Lattice& lattice);
 
 // Lattice points on the `side` of the surface whose distance to it lies in (0, layers dp]:
 // every layer is whole, with no gap wider than dp at curved faces, edges, corners, and a
@@ -51,7 +55,12 @@ std::vector<LatticePoint> latticeInsideMesh(const MeshQuery& query, double dp);
 std::vector<LatticePoint> latticeWallBand(const MeshQuery& query, double dp, int layers,
                                           WallSide side, bool outward_normals);
 
+// A fill's lattice points inside its closed mesh, on the fill's lattice (`packing:`, else
+// default_packing; `lattice` receives it). report.lowest_height is taken along `up` (the
+// direction against gravity) for a fill to a level. The short form: cubic, up = +z.
 std::vector<LatticePoint> meshFillPoints(const ConfigNode& fill, double dp, MeshPartReport& report);
+std::vector<LatticePoint> meshFillPoints(const ConfigNode& fill, double dp, Packing default_packing,
+                                         const Vec3& up, Lattice& lattice, MeshPartReport& report);
 std::vector<LatticePoint> meshWallPoints(const ConfigNode& wall, double dp, int layers,
                                          MeshPartReport& report);
 

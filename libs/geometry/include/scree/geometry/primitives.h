@@ -16,8 +16,46 @@ struct LatticePoint {
   std::array<double, 3> normal{};  // outward from the solid, for walls; zero for sand
 };
 
-// Sand inside a `box` (min, max) or an upright `cylinder` (center of the base, radius, height).
-std::vector<LatticePoint> fillPoints(const ConfigNode& fill, double dp);
+// How a fill's sand is packed. Both have nearest neighbours dp apart.
+enum class Packing {
+  cubic,  // the scene's lattice (i + 1/2) dp: one particle per dp^3
+  // Hexagonal close packing (ABAB): close-packed layers normal to z, dp sqrt(2/3) apart; rows
+  // along x in a layer, dp sqrt(3)/2 apart, every other one shifted by dp/2; the B layers
+  // over the centroids of the A layers' triangles. sqrt(2)/dp^3 particles per unit volume.
+  hcp,
+};
+
+// Sites of a fill's lattice by integer index (i, j, k). The cubic lattice is the scene's, the
+// same for every part. An hcp lattice is anchored at its fill's box `origin`: the first layer
+// is half a layer above it, and the rows start a quarter (x) or a third (y) of their spacing
+// in, so that a box fill of whole periods holds as many sites as its volume times the
+// number density and no site lies on its faces.
+struct Lattice {
+  Packing packing = Packing::cubic;
+  double dp = 0;
+  std::array<double, 3> origin{};  // hcp only
+
+  std::array<double, 3> site(long i, long j, long k) const;
+  // Distance between sites along each axis on a lattice line (dp, 2 b, 2 c for hcp): sites
+  // (i, j, k) and (i, j, k) + stride(a) e_a differ in coordinate a only.
+  int stride(int axis) const { return packing == Packing::hcp && axis > 0 ? 2 : 1; }
+  // The index range on each axis whose sites cover [lo, hi] (a superset).
+  void indexRange(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
+                  std::array<long, 3>& first, std::array<long, 3>& last) const;
+  double volumePerSite() const;  // dp^3, or dp^3 / sqrt(2) for hcp
+  double layerSpacing() const;   // along z: dp, or dp sqrt(2/3) for hcp
+};
+
+// The fill's `packing:` (else the case's top-level `packing:`, else cubic) as a lattice over
+// the box lo..hi.
+Lattice fillLattice(const ConfigNode& fill, Packing default_packing, double dp,
+                    const std::array<double, 3>& lo);
+Packing casePacking(const ConfigNode& root);
+
+// Sand inside a `box` (min, max) or an upright `cylinder` (center of the base, radius, height)
+// on the fill's lattice; `lattice` receives it (for the particle mass).
+std::vector<LatticePoint> fillPoints(const ConfigNode& fill, double dp, Packing default_packing,
+                                     Lattice& lattice);
 
 // Boundary particles of a wall, `layers` deep on the solid side:
 //   floor     level, center, radius: a horizontal disk, solid below (layers staggered by dp/2)
