@@ -198,6 +198,24 @@ TEST(SolverPhysics, PlaneFrontTravelsAtThePWaveSpeed) {
   EXPECT_GT(r.measured, 1.05 * r.bar) << "measured " << r.measured << " m/s, bar " << r.bar;
 }
 
+// A block of 8 x 8 x 4 sand particles on a floor of two layers of wall particles that
+// reaches 3 dp beyond it on every side; the floor's normals face up (+z), as sphprep's do.
+ParticleSet blockOnFloor(const RunParameters& p) {
+  const double dp = p.particle_spacing;
+  ParticleSet set;
+  addStandardFields(set);
+  const double mass = latticeMass(p);
+  const int w = 8, hgt = 4, margin = 3;
+  for (int k = -2; k < hgt; ++k)
+    for (int j = (k < 0 ? -margin : 0); j < (k < 0 ? w + margin : w); ++j)
+      for (int i = (k < 0 ? -margin : 0); i < (k < 0 ? w + margin : w); ++i) {
+        addParticle(set, p, mass, (i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp,
+                    k < 0 ? kWall : kSand);
+        if (k < 0) set.f64(field::kNormal, 2)[set.size() - 1] = 1.0;
+      }
+  return set;
+}
+
 // A block sliding under gravity over a `pressure_only` floor (SPEC section 3: boundary
 // particles carry pressure only; run_parameters.h: "the only wall friction is the artificial
 // viscosity"). With the viscosity off the floor can push only along its normal, so nothing
@@ -207,16 +225,7 @@ TEST(SolverPhysics, BlockSlidesFreelyOverAPressureOnlyFloor) {
   p.viscosity_alpha = 0;
   p.viscosity_beta = 0;
   p.gravity = {0, 0, -9.81};
-  const double dp = p.particle_spacing;
-  ParticleSet set;
-  addStandardFields(set);
-  const double mass = latticeMass(p);
-  const int w = 8, hgt = 4, margin = 3;
-  for (int k = -2; k < hgt; ++k)
-    for (int j = (k < 0 ? -margin : 0); j < (k < 0 ? w + margin : w); ++j)
-      for (int i = (k < 0 ? -margin : 0); i < (k < 0 ? w + margin : w); ++i)
-        addParticle(set, p, mass, (i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp,
-                    k < 0 ? kWall : kSand);
+  ParticleSet set = blockOnFloor(p);
   const double v = 0.1;  // m/s along x
   double p0 = 0;
   for (std::size_t i = 0; i < set.size(); ++i)
@@ -265,17 +274,8 @@ SlideResult slideOnCoulombFloor(double zeta_deg, double delta_deg) {
   p.wall_friction_angle = delta_deg * deg;
   p.gravity = {9.81 * std::sin(zeta_deg * deg), 0, -9.81 * std::cos(zeta_deg * deg)};
   const double dp = p.particle_spacing;
-  ParticleSet set;
-  addStandardFields(set);
-  const double mass = latticeMass(p);
-  const int w = 8, hgt = 4, margin = 3;
-  for (int k = -2; k < hgt; ++k)
-    for (int j = (k < 0 ? -margin : 0); j < (k < 0 ? w + margin : w); ++j)
-      for (int i = (k < 0 ? -margin : 0); i < (k < 0 ? w + margin : w); ++i) {
-        addParticle(set, p, mass, (i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp,
-                    k < 0 ? kWall : kSand);
-        if (k < 0) set.f64(field::kNormal, 2)[set.size() - 1] = 1.0;  // the floor faces up
-      }
+  const int hgt = 4;
+  ParticleSet set = blockOnFloor(p);
   auto meanVelocity = [&](int c) {
     double mv = 0, m = 0;
     for (std::size_t i = 0; i < set.size(); ++i)
