@@ -73,9 +73,10 @@ ParticleSet floorScene() {
 
 TEST(Guards, GrainInsideTheWallLayersTripsWallCrossing) {
   ParticleSet s = floorScene();
-  // In the hole of the shifted second layer, right under a first-layer particle.
+  // Between the second and third layers, right under a first-layer particle (1.5 dp behind
+  // it: more than the dp a grain may sit behind a lattice staircase of a tilted face).
   const auto id = static_cast<long>(s.size());
-  add(s, 3.5 * kDp, 3.5 * kDp, -1.5 * kDp, kSand);
+  add(s, 3.5 * kDp, 3.5 * kDp, -2.0 * kDp, kSand);
   Solver solver(parameters("stop"), s);
   try {
     solver.step();
@@ -107,7 +108,7 @@ TEST(Guards, SandOnTheFloorAndAGrainPastTheRimDoNotTrip) {
 
 TEST(Guards, WarnCountsAWallCrossingAndGoesOn) {
   ParticleSet s = floorScene();
-  add(s, 3.5 * kDp, 3.5 * kDp, -1.5 * kDp, kSand);
+  add(s, 3.5 * kDp, 3.5 * kDp, -2.0 * kDp, kSand);
   Solver solver(parameters("warn"), s);
   EXPECT_NO_THROW(solver.step());
   EXPECT_EQ(solver.guardWarnings().wall_crossings, 1);

@@ -36,10 +36,15 @@ bool Solver::densityPlausible(double ratio) const {
 }
 
 // Wall crossing. Sand particle i has crossed a wall when both hold:
-//  (a) it lies behind a boundary particle j of the wall: more than dp/2 on j's solid side
-//      along j's outward normal n_j (d = x_ij . n_j < -dp/2) and within dp/2 of the line
+//  (a) it lies behind a boundary particle j of the wall: more than 0.9 dp on j's solid side
+//      along j's outward normal n_j (d = x_ij . n_j < -0.9 dp) and within dp/2 of the line
 //      through j along n_j (|x_ij - d n_j| < dp/2). The space so defined behind a wall
-//      particle is solid for a wall of the usual `layers` (>= 2h/dp) thickness. Unlike "on
+//      particle is solid for a wall of the usual `layers` (>= 2h/dp) thickness. Not dp/2: a
+//      mesh wall's particles lie on the scene's lattice, between 0 and dp behind a face at
+//      an angle to it, and a grain resting in that staircase sits behind the face
+//      (tests/geometry/drop_test.cpp measured up to 0.75 dp) without having crossed
+//      anything; a grain on the lattice one layer into a floor (dp behind its first layer)
+//      is caught. Unlike "on
 //      the solid side of the nearest wall particle", (a) does not flag sand above a convex
 //      edge (the top of a stake, a chute's lip): that sand is beside the edge particles,
 //      not behind them, though it is on the solid side of their sideways normals;
@@ -49,7 +54,7 @@ bool Solver::densityPlausible(double ratio) const {
 //      walls are on one side of it only (about a quarter of its neighbourhood); inside the
 //      layers they are all around.
 // A grain that passes the first layer is caught behind it or behind the staggered second
-// layer once more than dp/2 past that layer's centres, and stays caught until it is a
+// layer once more than 0.9 dp past that layer's centres, and stays caught until it is a
 // support radius beyond the last layer. Walls thinner than 2 dp (below the resolution) or
 // with wrong normals can trip it; the message says so. Only sand with a wall particle in its
 // neighbour list is examined, and (b) is evaluated only where (a) holds, so a check costs
@@ -64,7 +69,7 @@ std::vector<std::int64_t> Solver::wallCrossings(const Kernel& kernel) const {
   const double* ny = particles_.f64(field::kNormal, 1).data();
   const double* nz = particles_.f64(field::kNormal, 2).data();
   const double* mass = particles_.f64(field::kMass).data();
-  const double half = 0.5 * params_.particle_spacing, r2max = support_ * support_;
+  const double dp = params_.particle_spacing, half = 0.5 * dp, r2max = support_ * support_;
   std::vector<std::uint8_t> crossed(static_cast<std::size_t>(n), 0);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -74,7 +79,7 @@ std::vector<std::int64_t> Solver::wallCrossings(const Kernel& kernel) const {
       if (behind || kind_[j] == kSand) return;
       const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
       const double d = dx * nx[j] + dy * ny[j] + dz * nz[j];
-      if (d >= -half) return;
+      if (d >= -0.9 * dp) return;
       const double lx = dx - d * nx[j], ly = dy - d * ny[j], lz = dz - d * nz[j];
       behind = lx * lx + ly * ly + lz * lz < half * half;
     });
