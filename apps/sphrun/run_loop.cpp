@@ -239,11 +239,12 @@ int run(const RunOptions& opt) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double steps = static_cast<double>(solver.stepCount() - steps0);
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.3g",
+                steps * static_cast<double>(particles.size()) / std::max(wall, 1e-9));
   log::info("done: t = " + std::to_string(solver.time()) + " s in " +
             std::to_string(solver.stepCount()) + " steps, " + std::to_string(next_index) +
-            " frames, wall " + formatDuration(wall) + ", " +
-            std::to_string(steps * static_cast<double>(particles.size()) / std::max(wall, 1e-9)) +
-            " particle-steps/s");
+            " frames, wall " + formatDuration(wall) + ", " + rate + " particle-steps/s");
   if (solver.guardWarnings().total() > 0)
     log::warn("done with warnings: " + warningCounts(solver.guardWarnings()));
   return 0;
