@@ -150,12 +150,7 @@ WrittenReport writeColumnCollapseReport(const ColumnCollapseResult& r, const std
         "the front was still moving at the last frame (t = " + format("%.4g", r.front.back().time) +
         " s): runout and stop time are lower bounds; run longer");
   out.files.insert(out.files.end(), {kReportMarkdown, kReportHtml, kReportJson});
-  const std::string json = reportJson(r, out.files);
-  io::writeTextAtomically((fs::path(outdir) / kReportMarkdown).string(),
-                          reportMarkdown(json, images, out.warnings));
-  io::writeTextAtomically((fs::path(outdir) / kReportHtml).string(),
-                          reportHtml(json, images, out.warnings));
-  io::writeTextAtomically((fs::path(outdir) / kReportJson).string(), json);
+  writeReportFiles(outdir, reportJson(r, out.files), images, out.warnings);
   return out;
 }
 

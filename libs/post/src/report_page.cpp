@@ -2,9 +2,12 @@
 #include "scree/post/report_page.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "scree/core/error.h"
+#include "scree/io/files.h"
+#include "scree/post/report.h"
 
 namespace scree::post {
 namespace {
@@ -219,6 +222,16 @@ std::string reportHtml(const std::string& report_json, const std::vector<std::st
     s += "<figure><img src=\"" + html(im) + "\" alt=\"" + html(caption(im)) + "\"><figcaption>" +
          html(caption(im)) + "</figcaption></figure>\n";
   return s + "</body>\n</html>\n";
+}
+
+void writeReportFiles(const std::string& outdir, const std::string& report_json,
+                      const std::vector<std::string>& images,
+                      const std::vector<std::string>& warnings) {
+  const std::filesystem::path dir(outdir);
+  io::writeTextAtomically((dir / kReportMarkdown).string(),
+                          reportMarkdown(report_json, images, warnings));
+  io::writeTextAtomically((dir / kReportHtml).string(), reportHtml(report_json, images, warnings));
+  io::writeTextAtomically((dir / kReportJson).string(), report_json);
 }
 
 }  // namespace scree::post

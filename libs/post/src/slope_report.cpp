@@ -374,12 +374,7 @@ WrittenReport writeSlopeFlowReport(const SlopeFlowResult& r, const std::string& 
         "the front was still moving at the last frame (t = " + num(r.front.back().time) +
         " s): runout and stop time are lower bounds; run longer");
   out.files.insert(out.files.end(), {kReportMarkdown, kReportHtml, kReportJson});
-  const std::string json = slopeReportJson(r, out.files);
-  io::writeTextAtomically((fs::path(outdir) / kReportMarkdown).string(),
-                          reportMarkdown(json, images, out.warnings));
-  io::writeTextAtomically((fs::path(outdir) / kReportHtml).string(),
-                          reportHtml(json, images, out.warnings));
-  io::writeTextAtomically((fs::path(outdir) / kReportJson).string(), json);
+  writeReportFiles(outdir, slopeReportJson(r, out.files), images, out.warnings);
   return out;
 }
 

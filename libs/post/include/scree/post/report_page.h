@@ -33,4 +33,10 @@ std::string reportMarkdown(const std::string& report_json, const std::vector<std
 std::string reportHtml(const std::string& report_json, const std::vector<std::string>& images,
                        const std::vector<std::string>& warnings);
 
+// Writes OUTDIR/report.md, report.html and report.json (each atomically; report.json last,
+// so a folder with report.json has its page too). Shared by both scenes' writeReport.
+void writeReportFiles(const std::string& outdir, const std::string& report_json,
+                      const std::vector<std::string>& images,
+                      const std::vector<std::string>& warnings);
+
 }  // namespace scree::post
