@@ -38,12 +38,7 @@ run() {
   status=$?
   echo "sphrun $* -> exit $status: $(head -c 600 "$work/err")"
 }
-expect_status() { [[ $status == "$1" ]] || { cat "$work/err" >&2; fail "exit $status, expected $1"; }; }
-expect_err() {
-  grep -Eq -- "$1" "$work/err" || { cat "$work/err" >&2; fail "stderr does not match: $1"; }
-  ! grep -Eq 'AddressSanitizer|runtime error|terminate called|Segmentation' "$work/err" ||
-    fail "a crash or sanitizer report"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/expect.sh"
 # The frames of a folder must all read (sphpost reads every frame_*.h5 and checks them).
 frames_readable() {
   "$bin/sphpost" "$1" -o "$work/post" --no-plots -q >"$work/post.log" 2>&1 ||

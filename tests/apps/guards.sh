@@ -27,12 +27,7 @@ run() {
   status=$?
   echo "sphrun ($name $*) -> exit $status: $(head -c 800 "$work/err")"
 }
-expect_status() { [[ $status == "$1" ]] || { cat "$work/err" >&2; fail "exit $status, expected $1"; }; }
-expect_err() {
-  grep -Eq -- "$1" "$work/err" || { cat "$work/err" >&2; fail "stderr does not match: $1"; }
-  ! grep -Eq 'AddressSanitizer|runtime error|terminate called|Segmentation' "$work/err" ||
-    fail "a crash or sanitizer report"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/expect.sh"
 frames() { ls "$work/frames" | grep -c '^frame_'; }
 
 case $mode in
