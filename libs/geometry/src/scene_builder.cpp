@@ -5,13 +5,13 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "scree/core/config.h"
 #include "scree/core/error.h"
 #include "scree/core/log.h"
 #include "scree/geometry/mesh_parts.h"
+#include "scree/geometry/nearest_points.h"
 #include "scree/geometry/primitives.h"
 
 namespace scree::geometry {
@@ -126,39 +126,11 @@ std::vector<std::size_t> removeSandInWalls(std::vector<PendingFill>& fills,
                                            double clearance) {
   std::vector<std::size_t> removed(fills.size(), 0);
   if (wall_points.empty()) return removed;
-  auto cell = [&](const Vec3& p) {
-    std::array<long, 3> c{};
-    for (int a = 0; a < 3; ++a) c[a] = static_cast<long>(std::floor(p[a] / clearance));
-    return c;
-  };
-  auto key = [](const std::array<long, 3>& c) {
-    return (static_cast<std::uint64_t>(c[0] + (1L << 20)) << 42) ^
-           (static_cast<std::uint64_t>(c[1] + (1L << 20)) << 21) ^
-           static_cast<std::uint64_t>(c[2] + (1L << 20));
-  };
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells;
-  for (std::uint32_t w = 0; w < wall_points.size(); ++w)
-    cells[key(cell(wall_points[w].position))].push_back(w);
-  const double c2 = clearance * clearance;
+  const NearestPoints walls(wall_points, clearance);
   for (std::size_t f = 0; f < fills.size(); ++f) {
     const std::size_t before = fills[f].points.size();
-    std::erase_if(fills[f].points, [&](const LatticePoint& p) {
-      const auto c = cell(p.position);
-      for (long dk = -1; dk <= 1; ++dk)
-        for (long dj = -1; dj <= 1; ++dj)
-          for (long di = -1; di <= 1; ++di) {
-            const auto found = cells.find(key({c[0] + di, c[1] + dj, c[2] + dk}));
-            if (found == cells.end()) continue;
-            for (const std::uint32_t w : found->second) {
-              const Vec3& q = wall_points[w].position;
-              const double d2 = (p.position[0] - q[0]) * (p.position[0] - q[0]) +
-                                (p.position[1] - q[1]) * (p.position[1] - q[1]) +
-                                (p.position[2] - q[2]) * (p.position[2] - q[2]);
-              if (d2 < c2) return true;
-            }
-          }
-      return false;
-    });
+    std::erase_if(fills[f].points,
+                  [&](const LatticePoint& p) { return walls.distance(p.position) < clearance; });
     removed[f] = before - fills[f].points.size();
   }
   return removed;
