@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scree/core/error.h"
-#include "scree/io/files.h"
+#include "scree/io/atomic_file.h"
 #include "scree/post/report.h"
 
 namespace scree::post {
