@@ -4,6 +4,7 @@ add_library(scree_geometry
   src/wall_gaps.cpp
   src/mesh_tools.cpp
   src/mesh_io.cpp    # assimp
+  src/mesh_file_checks.cpp
   src/cad_io.cpp     # gmsh
   src/mesh_check.cpp # CGAL (Polygon Mesh Processing)
   src/mesh_query.cpp # CGAL (AABB tree)

@@ -24,6 +24,21 @@ std::string writeTemp(const std::string& name, const std::string& bytes) {
   return path.string();
 }
 
+// The message readMeshFile throws for these bytes ("" if it reads them); removes the file.
+std::string readError(const std::string& name, const std::string& bytes) {
+  const std::string path = writeTemp(name, bytes);
+  std::string what;
+  try {
+    (void)readMeshFile(path);
+  } catch (const Error& e) {
+    what = e.what();
+  }
+  std::filesystem::remove(path);
+  return what;
+}
+
+using ::testing::HasSubstr;
+
 TEST(MeshFuzzRegressions, OffFaceWithUnreadIndicesIsAnError) {
   // 2 vertices, 4 faces, one naming vertex 3: assimp's triangulation asserted (abort).
   const std::string path =
@@ -34,6 +49,74 @@ TEST(MeshFuzzRegressions, OffFaceWithUnreadIndicesIsAnError) {
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr(path + ": cannot read the mesh"));
   }
+  std::filesystem::remove(path);
+}
+
+// Headers that announce far more elements than the file holds: assimp reserved memory for all
+// of them (an OFF or PLY of 1e9 vertices asked for 12 GB). Each is refused before assimp reads
+// it, whatever the extension, and the message names the file and the count.
+TEST(MeshFuzzRegressions, HugeAnnouncedCountsAreRefusedBeforeReading) {
+  std::string what = readError("huge.off", "OFF\n1037037027 1 0\n0 0 0\n");
+  EXPECT_THAT(what, HasSubstr("huge.off: its header announces 1037037027 vertices"));
+  EXPECT_THAT(what, HasSubstr("truncated or its header is corrupt"));
+  // A count followed by junk: assimp reads its leading digits.
+  EXPECT_THAT(readError("junk_count.off", "OFF\n1037037027 1\xff\xff 0\n0 0 0\n"),
+              HasSubstr("the vertex and face counts as whole numbers"));
+  const std::string ply_head =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 2000000000\n"
+      "property list uchar int vertex_indices\nend_header\n";
+  EXPECT_THAT(readError("huge.ply", ply_head + std::string(4 * 12 + 13, '\0')),
+              HasSubstr("huge.ply: its header announces 2000000000 'face' elements"));
+  EXPECT_THAT(readError("ply_named.obj",
+                        "ply\nformat ascii 1.0\nelement vertex 900000000\nproperty float x\n"
+                        "end_header\n0\n"),
+              HasSubstr("announces 900000000 'vertex' elements"));
+}
+
+// A damaged PLY header (an element without a count, NUL bytes, no end_header) made assimp's
+// PLY reader read out of bounds (SEGV): the header is checked word by word first.
+TEST(MeshFuzzRegressions, DamagedPlyHeaderIsRefusedBeforeReading) {
+  const std::string damaged(
+      "ply\nformat ascii 1.0\nelement vert\x03OFF\n4ex 4\n"
+      "property float x\0\0\0 4 \0\0"
+      "0",
+      69);
+  std::string what = readError("damaged.ply", damaged);
+  EXPECT_THAT(what, HasSubstr("damaged.ply: PLY header line 3"));
+  EXPECT_THAT(what, HasSubstr("not printable"));
+  EXPECT_THAT(
+      readError("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"),
+      HasSubstr("no end_header"));
+}
+
+// A PLY face whose index count is damaged ("3XXX..."): assimp's reader marked the mesh as
+// holding polygons while every face it kept had at most 3 indices, and its triangulation
+// asserted (abort). The primitive types are now taken from the faces.
+TEST(MeshFuzzRegressions, PlyWithDamagedFaceCountDoesNotAbort) {
+  const std::string path = writeTemp(
+      "damaged_face.ply",
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3" +
+          std::string(50, 'X') + "\n" + std::string(19, 'X') + " 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  try {
+    const TriangleMesh mesh = readMeshFile(path);
+    // What assimp salvaged: triangles of the tetrahedron only, on its 4 vertices.
+    EXPECT_LE(mesh.triangles.size(), 4u);
+    EXPECT_LE(mesh.vertices.size(), 4u);
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr(path));
+  }
+  std::filesystem::remove(path);
+}
+
+// The same checks let well-formed files through.
+TEST(MeshFuzzRegressions, AnnouncedCountsThatFitAreRead) {
+  const std::string path = writeTemp("tet.off",
+                                     "OFF\n# a tetrahedron\n4 4 0\n0 0 0\n0.1 0 0\n0 0.1 0\n"
+                                     "0 0 0.1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(readMeshFile(path).triangles.size(), 4u);
   std::filesystem::remove(path);
 }
 

@@ -7,35 +7,14 @@
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
+#include "mesh_file_checks.h"
 #include "scree/core/error.h"
 #include "scree/geometry/mesh.h"
 
 namespace scree::geometry {
 namespace {
-
-// A binary STL states its triangle count: a file shorter than that is truncated. assimp
-// reads such files as far as they go (or as ascii), so check before it does.
-void checkBinaryStlLength(const std::string& path, std::uintmax_t size) {
-  std::ifstream in(path, std::ios::binary);
-  char head[6] = {};
-  in.read(head, 5);
-  if (std::string(head, 5) == "solid") return;  // ascii (or a binary whose header says solid)
-  if (size < 84)
-    throw Error(path + ": truncated binary STL (" + std::to_string(size) +
-                " bytes, shorter than its 84-byte header): re-export the file");
-  in.seekg(80);
-  unsigned char n[4] = {};
-  in.read(reinterpret_cast<char*>(n), 4);
-  const std::uint64_t count = n[0] | (n[1] << 8) | (n[2] << 16) | (std::uint64_t{n[3]} << 24);
-  const std::uint64_t expected = 84 + 50 * count;
-  if (size < expected)
-    throw Error(path + ": truncated binary STL: its header announces " + std::to_string(count) +
-                " triangles (" + std::to_string(expected) + " bytes) but the file has " +
-                std::to_string(size) + " bytes: re-export the file");
-}
 
 std::string lowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -90,7 +69,8 @@ TriangleMesh readMeshFile(const std::string& path) {
     throw Error(path + ": no such mesh file; check the path (relative to the case file's folder)");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || size == 0) throw Error(path + ": the mesh file is empty: re-export it");
-  if (lowerExtension(path) == ".stl") checkBinaryStlLength(path, size);
+  // Before assimp reserves memory for the counts a header announces (mesh_file_checks.h).
+  detail::checkDeclaredCounts(path, lowerExtension(path), size);
 
   Assimp::Importer importer;
   // Keep assimp's single-precision vertices exact: no smoothing, no scaling, only sharing of
@@ -98,9 +78,26 @@ TriangleMesh readMeshFile(const std::string& path) {
   // Validation first: a face whose indices assimp could not read (an OFF file that lists
   // vertex 3 of 2) otherwise reaches an assertion in its triangulation that aborts the
   // program (found by fuzzing); validated, it is an import error like any other.
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_Triangulate);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  if (!scene || !scene->mRootNode)
+    throw Error(path + ": cannot read the mesh (" + importer.GetErrorString() +
+                "): is it an STL, OBJ, PLY or OFF file?");
+  // Triangulation asserts (aborts) when a mesh's primitive types announce polygons that none
+  // of its faces is (a damaged PLY face count; fuzzing found it): set each mesh's types from
+  // its faces, as the readers should have, before asking for it.
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    aiMesh& mesh = *scene->mMeshes[m];
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const unsigned n = mesh.mFaces[f].mNumIndices;
+      if (n == 1) types |= aiPrimitiveType_POINT;
+      if (n == 2) types |= aiPrimitiveType_LINE;
+      if (n == 3) types |= aiPrimitiveType_TRIANGLE;
+      if (n > 3) types |= aiPrimitiveType_POLYGON;
+    }
+    mesh.mPrimitiveTypes = types;
+  }
+  scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices | aiProcess_Triangulate);
   if (!scene || !scene->mRootNode)
     throw Error(path + ": cannot read the mesh (" + importer.GetErrorString() +
                 "): is it an STL, OBJ, PLY or OFF file?");

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "mesh_file_checks.h"
+
+#include <algorithm>
+#include <charconv>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "scree/core/error.h"
+
+namespace scree::geometry::detail {
+namespace {
+
+// More header than any real PLY or OFF file has; counts are read from this much only.
+constexpr std::size_t kHeaderBytes = 64 * 1024;
+
+std::string readHead(const std::string& path, std::size_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(bytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(bytes));
+  head.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return head;
+}
+
+bool parseCount(const std::string& token, std::uint64_t& value) {
+  const auto* end = token.data() + token.size();
+  const auto result = std::from_chars(token.data(), end, value);
+  return result.ec == std::errc() && result.ptr == end;
+}
+
+[[noreturn]] void tooFewBytes(const std::string& path, const std::string& what, std::uint64_t count,
+                              long double needed, std::uintmax_t size) {
+  std::ostringstream text;
+  text << path << ": its header announces " << count << ' ' << what << ", which need at least "
+       << static_cast<std::uint64_t>(std::min<long double>(needed, 1.8e19L))
+       << " bytes, but the file has " << size
+       << " bytes: the file is truncated or its header is corrupt; re-export it";
+  throw Error(text.str());
+}
+
+// A binary STL: an 80-byte header, a 4-byte triangle count, then 50 bytes per triangle.
+void checkBinaryStl(const std::string& path, std::uintmax_t size) {
+  const std::string head = readHead(path, 84);
+  if (head.compare(0, 5, "solid") == 0) return;  // ascii (or a binary whose header says solid)
+  if (size < 84)
+    throw Error(path + ": truncated binary STL (" + std::to_string(size) +
+                " bytes, shorter than its 84-byte header): re-export the file");
+  const auto byte = [&](int k) { return std::uint64_t{static_cast<unsigned char>(head[80 + k])}; };
+  const std::uint64_t count = byte(0) | byte(1) << 8 | byte(2) << 16 | byte(3) << 24;
+  const std::uint64_t expected = 84 + 50 * count;
+  if (size < expected)
+    throw Error(path + ": truncated binary STL: its header announces " + std::to_string(count) +
+                " triangles (" + std::to_string(expected) + " bytes) but the file has " +
+                std::to_string(size) + " bytes: re-export the file");
+}
+
+// The PLY scalar types and their sizes in bytes (0: not a PLY type).
+std::size_t plyTypeBytes(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "int" || type == "uint" || type == "int32" || type == "uint32" || type == "float" ||
+      type == "float32")
+    return 4;
+  if (type == "double" || type == "float64") return 8;
+  return 0;
+}
+
+[[noreturn]] void badPlyHeader(const std::string& path, int line, const std::string& what) {
+  throw Error(path + ": PLY header line " + std::to_string(line) + ": " + what +
+              ": the file is damaged or not a PLY file; re-export it");
+}
+
+// PLY: "ply", a format line, "element NAME COUNT" lines each followed by its "property"
+// lines, up to "end_header". The header is checked word by word before assimp sees it:
+// assimp's PLY reader reads past its buffer on some malformed headers (fuzzing found one
+// that crashed it). Then the counts: an element's smallest encoding is 2 bytes per property
+// in ascii ("0 "), the property's size in binary (a list's count alone), never less than 1.
+void checkPly(const std::string& path, const std::string& head, std::uintmax_t size) {
+  std::istringstream lines(head);
+  std::string line;
+  bool ascii = true, have_format = false, ended = false;
+  struct Element {
+    std::string name;
+    std::uint64_t count = 0;
+    long double min_bytes = 0;
+  };
+  std::vector<Element> elements;
+  for (int number = 1; std::getline(lines, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    for (const char ch : line)
+      if (static_cast<unsigned char>(ch) < 0x20 || static_cast<unsigned char>(ch) > 0x7e)
+        if (ch != '\t') badPlyHeader(path, number, "a byte that is not printable text");
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string word; words >> word;) w.push_back(word);
+    if (number == 1) {
+      if (w.size() != 1 || w[0] != "ply") badPlyHeader(path, number, "it must say 'ply'");
+      continue;
+    }
+    if (w.empty()) continue;
+    const std::string& keyword = w[0];
+    if (keyword == "end_header" && w.size() == 1) {
+      ended = true;
+      break;
+    }
+    if (keyword == "comment" || keyword == "obj_info") continue;
+    if (keyword == "format") {
+      if (w.size() != 3 ||
+          (w[1] != "ascii" && w[1] != "binary_little_endian" && w[1] != "binary_big_endian"))
+        badPlyHeader(path, number,
+                     "the format must be ascii, binary_little_endian or binary_big_endian");
+      ascii = w[1] == "ascii";
+      have_format = true;
+    } else if (keyword == "element") {
+      Element element;
+      if (w.size() != 3 || !parseCount(w[2], element.count))
+        badPlyHeader(path, number, "an element needs a name and a count");
+      element.name = w[1];
+      elements.push_back(element);
+    } else if (keyword == "property") {
+      if (elements.empty()) badPlyHeader(path, number, "a property before any element");
+      const bool list = w.size() == 5 && w[1] == "list";
+      if (list ? plyTypeBytes(w[2]) == 0 || plyTypeBytes(w[3]) == 0
+               : w.size() != 3 || plyTypeBytes(w[1]) == 0)
+        badPlyHeader(path, number,
+                     "a property is 'property TYPE NAME' or 'property list TYPE TYPE NAME' "
+                     "with PLY types (char, uchar, short, ushort, int, uint, float, double)");
+      elements.back().min_bytes +=
+          ascii ? 2 : static_cast<long double>(plyTypeBytes(list ? w[2] : w[1]));
+    } else {
+      badPlyHeader(path, number, "unknown keyword '" + keyword + "'");
+    }
+  }
+  if (!have_format) badPlyHeader(path, 2, "no format line");
+  if (!ended) badPlyHeader(path, 1, "no end_header line in its first 64 KiB");
+  long double needed = 0;
+  for (const auto& element : elements) {
+    const long double bytes =
+        static_cast<long double>(element.count) * std::max<long double>(element.min_bytes, 1);
+    needed += bytes;
+    if (needed > static_cast<long double>(size))
+      tooFewBytes(path, "'" + element.name + "' elements", element.count, needed, size);
+  }
+}
+
+// OFF: a keyword ending in "OFF" (OFF, COFF, NOFF, STOFF ...), then the vertex, face and
+// edge counts, then vertices of at least three numbers ("0 0 0\n", 6 bytes) and faces of at
+// least one ("0\n", 2 bytes). Lines starting with '#' are comments.
+void checkOff(const std::string& path, const std::string& head, std::uintmax_t size) {
+  std::istringstream lines(head);
+  std::vector<std::string> tokens;
+  std::string line;
+  while (tokens.size() < 3 && std::getline(lines, line)) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::istringstream words(line);
+    for (std::string word; tokens.size() < 3 && words >> word;) tokens.push_back(word);
+  }
+  // Strictly whole numbers: assimp reads the digits a count starts with and ignores the rest.
+  std::uint64_t vertices = 0, faces = 0;
+  if (tokens.size() < 3 || !parseCount(tokens[1], vertices) || !parseCount(tokens[2], faces))
+    throw Error(path +
+                ": an OFF file's header is its keyword, then the vertex and face counts "
+                "as whole numbers, but this one reads '" +
+                (tokens.size() > 1 ? tokens[1] : std::string()) + " " +
+                (tokens.size() > 2 ? tokens[2] : std::string()) +
+                "': the file is damaged; re-export it");
+  const long double needed =
+      6.0L * static_cast<long double>(vertices) + 2.0L * static_cast<long double>(faces);
+  if (6.0L * static_cast<long double>(vertices) > static_cast<long double>(size))
+    tooFewBytes(path, "vertices", vertices, 6.0L * static_cast<long double>(vertices), size);
+  if (needed > static_cast<long double>(size)) tooFewBytes(path, "faces", faces, needed, size);
+}
+
+bool startsOffKeyword(const std::string& head) {
+  std::size_t at = 0;
+  while (at < head.size() && head[at] == '#') {  // comment lines before the keyword
+    at = head.find('\n', at);
+    if (at == std::string::npos) return false;
+    ++at;
+  }
+  at = head.find_first_not_of(" \t\r\n", at);
+  if (at == std::string::npos) return false;
+  const auto end = head.find_first_of(" \t\r\n", at);
+  const std::string word = head.substr(at, end == std::string::npos ? end : end - at);
+  return word.size() >= 3 && word.compare(word.size() - 3, 3, "OFF") == 0;
+}
+
+}  // namespace
+
+void checkDeclaredCounts(const std::string& path, const std::string& extension,
+                         std::uintmax_t size) {
+  if (extension == ".stl") checkBinaryStl(path, size);
+  const std::string head = readHead(path, kHeaderBytes);
+  if (head.compare(0, 3, "ply") == 0)
+    checkPly(path, head, size);
+  else if (startsOffKeyword(head))
+    checkOff(path, head, size);
+}
+
+}  // namespace scree::geometry::detail
