@@ -352,7 +352,8 @@ std::vector<LatticePoint> meshFillPoints(const ConfigNode& fill, double dp,
 }
 
 std::vector<LatticePoint> meshFillPoints(const ConfigNode& fill, double dp, Packing default_packing,
-                                         const Vec3& up, Lattice& lattice, MeshPartReport& report) {
+                                         const Vec3& up, Lattice& lattice, MeshPartReport& report,
+                                         const ParticleBudget& budget) {
   const TriangleMesh mesh = loadMeshPart(fill, dp, report);
   if (!report.check.closed())
     fill.fail("file", report.file + ": a fill needs a closed mesh, but this one is open: " +
@@ -367,6 +368,8 @@ std::vector<LatticePoint> meshFillPoints(const ConfigNode& fill, double dp, Pack
     report.lowest_height =
         std::min(report.lowest_height, v[0] * up[0] + v[1] * up[1] + v[2] * up[2]);
   lattice = fillLattice(fill, default_packing, dp, report.check.box_min);
+  budget.check(fill, "file", std::abs(report.check.signed_volume) / lattice.volumePerSite(), dp,
+               "the mesh's volume over the volume per particle");
   const MeshQuery query(mesh);
   try {
     return latticeInsideMesh(query, lattice);
@@ -378,7 +381,7 @@ std::vector<LatticePoint> meshFillPoints(const ConfigNode& fill, double dp, Pack
 }
 
 std::vector<LatticePoint> meshWallPoints(const ConfigNode& wall, double dp, int layers,
-                                         MeshPartReport& report) {
+                                         MeshPartReport& report, const ParticleBudget& budget) {
   const TriangleMesh mesh = loadMeshPart(wall, dp, report);
   const bool closed = report.check.closed();
   const std::string default_side = closed ? "inside" : "below";
@@ -401,6 +404,16 @@ std::vector<LatticePoint> meshWallPoints(const ConfigNode& wall, double dp, int 
       name + (wall.has("side")
                   ? ""
                   : " (default for a" + std::string(closed ? " closed" : "n open") + " mesh)");
+  double area = 0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    const Vec3 e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    area += 0.5 * std::sqrt(std::pow(e1[1] * e2[2] - e1[2] * e2[1], 2) +
+                            std::pow(e1[2] * e2[0] - e1[0] * e2[2], 2) +
+                            std::pow(e1[0] * e2[1] - e1[1] * e2[0], 2));
+  }
+  budget.check(wall, "file", area * layers / (dp * dp), dp,
+               "the surface's area times its layers over dp^2");
   const MeshQuery query(mesh);
   auto points = latticeWallBand(query, dp, layers, side, report.check.signed_volume >= 0);
   if (points.empty())

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "scree/geometry/primitives.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <tuple>
 
 #include "scree/core/config.h"
@@ -59,6 +61,21 @@ Packing casePacking(const ConfigNode& root) {
   return root.choice("packing", {"cubic", "hcp"}, "cubic") == "hcp" ? Packing::hcp : Packing::cubic;
 }
 
+void ParticleBudget::check(const ConfigNode& part, std::string_view key, double estimate, double dp,
+                           std::string_view what) const {
+  const double left = max_particles - used;
+  if (!(estimate > left)) return;
+  char text[600];
+  std::snprintf(text, sizeof text,
+                "this part would make about %.3g particles at dp = %.4g m (%.*s), more than "
+                "the %.4g left of max_particles = %.4g (%.4g used by earlier parts): raise dp "
+                "(is it in the right unit?), shrink the part, or raise max_particles (sphrun "
+                "needs about 850 bytes per particle)",
+                estimate, dp, static_cast<int>(what.size()), what.data(), std::max(left, 0.0),
+                max_particles, used);
+  part.fail(key, text);
+}
+
 Lattice fillLattice(const ConfigNode& fill, Packing default_packing, double dp,
                     const std::array<double, 3>& lo) {
   Lattice lattice;
@@ -72,7 +89,7 @@ Lattice fillLattice(const ConfigNode& fill, Packing default_packing, double dp,
 }
 
 std::vector<LatticePoint> fillPoints(const ConfigNode& f, double dp, Packing default_packing,
-                                     Lattice& lattice) {
+                                     Lattice& lattice, const ParticleBudget& budget) {
   const std::string shape = f.choice("shape", {"box", "cylinder", "mesh"});
   std::vector<LatticePoint> out;
   // Points on the boundary of the shape belong to it within this tolerance, so a box of
@@ -96,6 +113,10 @@ std::vector<LatticePoint> fillPoints(const ConfigNode& f, double dp, Packing def
   lattice = fillLattice(f, default_packing, dp, lo);
   std::array<long, 3> first{}, last{};
   lattice.indexRange(lo, hi, first, last);
+  const double volume = shape == "box" ? (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2])
+                                       : 3.1415926535897932 * r * r * h;
+  budget.check(f, shape == "box" ? "max" : "radius", volume / lattice.volumePerSite(), dp,
+               "its volume over the volume per particle");
   for (long k = first[2]; k <= last[2]; ++k)
     for (long j = first[1]; j <= last[1]; ++j)
       for (long i = first[0]; i <= last[0]; ++i) {
@@ -113,7 +134,11 @@ std::vector<LatticePoint> fillPoints(const ConfigNode& f, double dp, Packing def
   return out;
 }
 
-std::vector<LatticePoint> wallPoints(const ConfigNode& w, double dp, int layers) {
+// Sites i0..i1 on one lattice axis, as a double (a count that may not fit in memory).
+double sitesIn(std::pair<long, long> r) { return static_cast<double>(r.second - r.first + 1); }
+
+std::vector<LatticePoint> wallPoints(const ConfigNode& w, double dp, int layers,
+                                     const ParticleBudget& budget) {
   const std::string shape = w.choice("shape", {"floor", "open_box", "cylinder", "mesh"});
   std::vector<LatticePoint> out;
   const double depth = layers * dp;
@@ -121,6 +146,10 @@ std::vector<LatticePoint> wallPoints(const ConfigNode& w, double dp, int layers)
     const double level = w.quantity("level", dim::kLength, 0.0, Bounds{});
     const auto c = w.vector3("center", dim::kLength, {0, 0, 0});
     const double r = w.quantity("radius", dim::kLength, Bounds::positive());
+    budget.check(
+        w, "radius",
+        layers * sitesIn(range(c[0] - r, c[0] + r, dp)) * sitesIn(range(c[1] - r, c[1] + r, dp)),
+        dp, "its layers' lattice sites in the disk's square");
     // Staggered layers (Crespo et al. 2007): every other layer is shifted by dp/2 in x and y
     // so that a sand particle cannot find a straight path between wall particles.
     for (int layer = 0; layer < layers; ++layer) {
@@ -145,10 +174,28 @@ std::vector<LatticePoint> wallPoints(const ConfigNode& w, double dp, int layers)
     const auto [i0, i1] = range(lo[0] - depth, hi[0] + depth, dp);
     const auto [j0, j1] = range(lo[1] - depth, hi[1] + depth, dp);
     const auto [k0, k1] = range(lo[2] - depth, hi[2], dp);
+    const auto inner_i = range(lo[0], hi[0], dp), inner_j = range(lo[1], hi[1], dp),
+               inner_k = range(lo[2], hi[2], dp);
+    budget.check(w, "max",
+                 sitesIn({i0, i1}) * sitesIn({j0, j1}) * sitesIn({k0, k1}) -
+                     std::max(0.0, sitesIn(inner_i) - 2) * std::max(0.0, sitesIn(inner_j) - 2) *
+                         std::max(0.0, sitesIn(inner_k) - 2),
+                 dp, "lattice sites in its shell");
     for (long k = k0; k <= k1; ++k)
-      for (long j = j0; j <= j1; ++j)
+      for (long j = j0; j <= j1; ++j) {
+        // A row inside the box on y and z meets the shell only at its two ends: skip the
+        // sites between (the inside), so the work follows the shell, not the box's volume.
+        const double y = site(j, dp), z = site(k, dp);
+        const bool row_inside = y >= lo[1] && y <= hi[1] && z >= lo[2] && z <= hi[2];
         for (long i = i0; i <= i1; ++i) {
-          const double p[3] = {site(i, dp), site(j, dp), site(k, dp)};
+          const double p[3] = {site(i, dp), y, z};
+          if (row_inside && p[0] >= lo[0] && p[0] <= hi[0]) {
+            long last = std::max(i, static_cast<long>(std::floor(hi[0] / dp - 0.5)));
+            while (last > i && site(last, dp) > hi[0]) --last;
+            while (last + 1 <= i1 && site(last + 1, dp) <= hi[0]) ++last;
+            i = last;  // the loop's ++i steps to the first site beyond hi[0]
+            continue;
+          }
           double out_by[3];  // how far outside the box on each axis (0 inside)
           bool inside = true, near = true;
           for (int a = 0; a < 3; ++a) {
@@ -161,6 +208,7 @@ std::vector<LatticePoint> wallPoints(const ConfigNode& w, double dp, int layers)
           const auto n = normalised(-out_by[0], -out_by[1], -out_by[2]);
           out.push_back({{p[0], p[1], p[2]}, n});
         }
+      }
   } else {
     const auto c = w.vector3("center", dim::kLength);
     const double r = w.quantity("radius", dim::kLength, Bounds::positive());
@@ -169,6 +217,8 @@ std::vector<LatticePoint> wallPoints(const ConfigNode& w, double dp, int layers)
     const auto [j0, j1] = range(c[1] - r, c[1] + r, dp);
     const auto [k0, k1] = range(c[2], c[2] + h, dp);
     const double rin = std::max(0.0, r - depth);
+    budget.check(w, "radius", 3.1415926535897932 * (r * r - rin * rin) * h / (dp * dp * dp), dp,
+                 "lattice sites in its ring of layers");
     for (long k = k0; k <= k1; ++k)
       for (long j = j0; j <= j1; ++j)
         for (long i = i0; i <= i1; ++i) {

@@ -149,6 +149,10 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
   const double g_norm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
   const Vec3 up = g_norm > 0 ? Vec3{-g[0] / g_norm, -g[1] / g_norm, -g[2] / g_norm} : Vec3{0, 0, 1};
 
+  ParticleBudget budget;
+  budget.max_particles =
+      root.number("max_particles", ParticleBudget::kDefaultMaxParticles, Bounds::closed(1, 1e12));
+
   std::vector<PendingFill> fills;
   std::vector<MeshPartReport> fill_reports;
   for (const ConfigNode& f : root.list("fills")) {
@@ -156,8 +160,10 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
     fill.name = f.string("name", "fill" + std::to_string(fills.size()));
     MeshPartReport mesh_report;
     const bool mesh = isMeshPart(f);
-    fill.points = mesh ? meshFillPoints(f, dp, default_packing, up, fill.lattice, mesh_report)
-                       : fillPoints(f, dp, default_packing, fill.lattice);
+    fill.points =
+        mesh ? meshFillPoints(f, dp, default_packing, up, fill.lattice, mesh_report, budget)
+             : fillPoints(f, dp, default_packing, fill.lattice, budget);
+    budget.used += static_cast<double>(fill.points.size());
     if (fill.lattice.packing == Packing::hcp)
       mesh_report.notes.push_back("hexagonal close packing: " + std::to_string(dp) +
                                   " m between neighbours, dp^3/sqrt(2) per particle");
@@ -208,8 +214,9 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
       const long layers = w.integer("layers", default_layers, Bounds::closed(1, 20));
       MeshPartReport mesh_report;
       const bool mesh = isMeshPart(w);
-      auto points = mesh ? meshWallPoints(w, dp, static_cast<int>(layers), mesh_report)
-                         : wallPoints(w, dp, static_cast<int>(layers));
+      auto points = mesh ? meshWallPoints(w, dp, static_cast<int>(layers), mesh_report, budget)
+                         : wallPoints(w, dp, static_cast<int>(layers), budget);
+      budget.used += static_cast<double>(points.size());
       const std::size_t before = points.size();
       if (mesh) {
         std::erase_if(points, [&](const LatticePoint& p) {

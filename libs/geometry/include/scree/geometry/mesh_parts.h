@@ -60,8 +60,9 @@ std::vector<LatticePoint> latticeWallBand(const MeshQuery& query, double dp, int
 // direction against gravity) for a fill to a level. The short form: cubic, up = +z.
 std::vector<LatticePoint> meshFillPoints(const ConfigNode& fill, double dp, MeshPartReport& report);
 std::vector<LatticePoint> meshFillPoints(const ConfigNode& fill, double dp, Packing default_packing,
-                                         const Vec3& up, Lattice& lattice, MeshPartReport& report);
+                                         const Vec3& up, Lattice& lattice, MeshPartReport& report,
+                                         const ParticleBudget& budget = {});
 std::vector<LatticePoint> meshWallPoints(const ConfigNode& wall, double dp, int layers,
-                                         MeshPartReport& report);
+                                         MeshPartReport& report, const ParticleBudget& budget = {});
 
 }  // namespace scree::geometry

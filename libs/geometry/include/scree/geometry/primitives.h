@@ -3,6 +3,7 @@
 // Primitive shapes on the scene lattice (points at (i + 1/2) dp on every axis, so a fill
 // resting on a wall surface at z = 0 starts at dp/2 and the first wall layer sits at -dp/2).
 #include <array>
+#include <string_view>
 #include <vector>
 
 namespace scree {
@@ -52,15 +53,30 @@ Lattice fillLattice(const ConfigNode& fill, Packing default_packing, double dp,
                     const std::array<double, 3>& lo);
 Packing casePacking(const ConfigNode& root);
 
+// The most particles a scene may hold: the case's `max_particles` (default 2e7, about 17 GB
+// for sphrun at some 850 bytes per particle, docs/performance.md). Each part estimates the
+// particles it would make before it makes them, so that a dp typed in the wrong unit is an
+// error naming the part, not a machine that runs out of memory.
+struct ParticleBudget {
+  static constexpr double kDefaultMaxParticles = 2e7;
+  double max_particles = kDefaultMaxParticles;
+  double used = 0;  // by the parts made before this one
+  // Fails `key` of `part` when `estimate` more particles exceed what is left; `what` says
+  // what the estimate counts ("lattice sites in the box's volume").
+  void check(const ConfigNode& part, std::string_view key, double estimate, double dp,
+             std::string_view what) const;
+};
+
 // Sand inside a `box` (min, max) or an upright `cylinder` (center of the base, radius, height)
 // on the fill's lattice; `lattice` receives it (for the particle mass).
 std::vector<LatticePoint> fillPoints(const ConfigNode& fill, double dp, Packing default_packing,
-                                     Lattice& lattice);
+                                     Lattice& lattice, const ParticleBudget& budget = {});
 
 // Boundary particles of a wall, `layers` deep on the solid side:
 //   floor     level, center, radius: a horizontal disk, solid below (layers staggered by dp/2)
 //   open_box  min, max: the inside of a box open at the top, solid outside
 //   cylinder  center of the base, radius, height: an upright solid cylinder (an obstacle)
-std::vector<LatticePoint> wallPoints(const ConfigNode& wall, double dp, int layers);
+std::vector<LatticePoint> wallPoints(const ConfigNode& wall, double dp, int layers,
+                                     const ParticleBudget& budget = {});
 
 }  // namespace scree::geometry
