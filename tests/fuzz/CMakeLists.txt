@@ -24,4 +24,5 @@ scree_fuzz_target(frame_reader scree::io hdf5::hdf5)
 # The mesh reader (assimp) where libs/geometry has it.
 if(EXISTS ${PROJECT_SOURCE_DIR}/libs/geometry/src/mesh_io.cpp)
   scree_fuzz_target(mesh_reader scree::geometry)
+  scree_fuzz_target(scene_builder scree::geometry scree::core)
 endif()
