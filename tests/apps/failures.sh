@@ -106,15 +106,22 @@ case $mode in
     frames_readable "$out"
     ;;
   folder_removed)
+    # A run long enough (2 s simulated, some 10 s of wall time) that the removal comes while
+    # it runs, on any machine speed.
+    "$bin/sphprep" "$case_file" --set dp=0.02 --set time.end=2 --set time.output_interval=0.01 \
+      -o "$work/long" -q || fail "sphprep failed"
     out=$work/frames
-    "$bin/sphrun" "$scene" -o "$out" --threads 1 -q >"$work/out" 2>"$work/err" &
+    "$bin/sphrun" "$work/long/scene.h5" -o "$out" --threads 1 -q >"$work/out" 2>"$work/err" &
     pid=$!
     wait_for "$out/frame_00002.h5" $pid || fail "the run ended before its third frame"
     rm -rf "$out"
     wait_or_fail $pid 120
     echo "folder removed mid-run -> exit $status: $(head -c 600 "$work/err")"
     expect_status 3
-    expect_err "frames: the output folder does not exist \\(was it deleted while running\\?\\)"
+    # rm -rf empties the folder before removing it: the write that fails may find it gone
+    # (the usual message) or still there but losing its files (the checkpoint's temporary
+    # vanished under HDF5); either message names the folder.
+    expect_err "frames(: the output folder does not exist \\(was it deleted while running\\?\\)|/checkpoint.h5: .*check the folder exists)"
     [[ ! -e $out ]] || fail "sphrun re-created the output folder"
     ;;
   full_disk)
