@@ -169,6 +169,8 @@ int run(const RunOptions& opt) {
     cp.params = params;
     cp.particles = particles;
     io::writeCheckpoint(checkpoint_path, cp);
+    // A run resumed from here starts with fresh neighbour lists: so does this one.
+    solver.rebuildListsNextStep();
   };
   long warnings_logged = 0;
   auto writeFrame = [&] {

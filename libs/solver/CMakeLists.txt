@@ -8,9 +8,11 @@ add_library(scree_solver
 add_library(scree::solver ALIAS scree_solver)
 target_include_directories(scree_solver PUBLIC include)
 target_link_libraries(scree_solver PUBLIC scree::core OpenMP::OpenMP_CXX PRIVATE scree_warnings)
-# The pair loop is the hot path: let the compiler use this machine's vector units only when
-# asked (SCREE_NATIVE), so binaries stay portable by default.
-option(SCREE_NATIVE "Compile the solver for the build machine's CPU (-march=native)" OFF)
+# The pair loop is the hot path: the compiler may use the build machine's instruction set
+# (-march=native: FMA, AVX-512 here), which made sphbench at 100k particles about 1.25 times
+# faster (docs/performance.md). Scree is built where it runs (scripts/demo, scripts/test);
+# configure with -DSCREE_NATIVE=OFF for a binary that must run on other CPUs.
+option(SCREE_NATIVE "Compile the solver for the build machine's CPU (-march=native)" ON)
 if(SCREE_NATIVE)
   target_compile_options(scree_solver PRIVATE -march=native)
 endif()

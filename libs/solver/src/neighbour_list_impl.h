@@ -9,9 +9,9 @@
 
 namespace scree::solver {
 
-template <class Wanted>
+template <class Wanted, class Keep>
 void NeighbourList::build(const CellGrid& grid, const double* x, const double* y, const double* z,
-                          double radius, Wanted&& wanted) {
+                          double radius, Wanted&& wanted, Keep&& keep) {
   const auto n = static_cast<std::int64_t>(grid.particleCount());
   const double r2max = radius * radius;
   const int threads = std::min(omp_get_max_threads(), 255);
@@ -24,6 +24,9 @@ void NeighbourList::build(const CellGrid& grid, const double* x, const double* y
     const auto t = static_cast<std::uint8_t>(omp_get_thread_num());
     auto& mine = per_thread_[t];
     mine.clear();
+    // Room for what this thread's block held last time and a little more, so that the
+    // buffer does not grow by doubling (which leaves up to half of it unused).
+    mine.reserve(last_size_.size() > t ? last_size_[t] + last_size_[t] / 16 : 0);
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < n; ++k) {
       const auto kk = static_cast<std::uint32_t>(k);
@@ -32,14 +35,24 @@ void NeighbourList::build(const CellGrid& grid, const double* x, const double* y
         const double xk = x[k], yk = y[k], zk = z[k];
         grid.forEachCandidate(kk, [&](std::uint32_t j) {
           const double dx = xk - x[j], dy = yk - y[j], dz = zk - z[j];
-          if (dx * dx + dy * dy + dz * dz < r2max) mine.push_back(j);
+          if (dx * dx + dy * dy + dz * dz < r2max && keep(kk, j)) mine.push_back(j);
         });
       }
       begin_[kk] = first;
       count_[kk] = static_cast<std::uint32_t>(mine.size()) - first;
       owner_[kk] = t;
     }
+    // A buffer that grew by doubling, or whose block shrank, keeps a quarter or more unused:
+    // copy it into one of the right size (rare: the first build, or a big change).
+    if (mine.capacity() > mine.size() + mine.size() / 4 + 1024) {
+      std::vector<std::uint32_t> fitted;
+      fitted.reserve(mine.size() + mine.size() / 16);
+      fitted.assign(mine.begin(), mine.end());
+      mine.swap(fitted);
+    }
   }
+  last_size_.resize(per_thread_.size());
+  for (std::size_t t = 0; t < per_thread_.size(); ++t) last_size_[t] = per_thread_[t].size();
 }
 
 }  // namespace scree::solver

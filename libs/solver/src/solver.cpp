@@ -16,10 +16,16 @@
 namespace scree::solver {
 namespace {
 
-// The cells are this much larger than the kernel support so that the half-step positions of
-// a step can use the cell lists built at its start; the time step is bounded so that no pair
-// closes by more than the skin within a step.
-constexpr double kCellSkin = 0.025;
+// No particle moves by more than kStepTravel * support / 2 in one step (a time step bound in
+// stableTimeStep): the wall-crossing check relies on it (solver_guards.cpp).
+constexpr double kStepTravel = 0.025;
+// Verlet lists: the neighbour lists hold every pair within support * (1 + kListSkin), and the
+// cells have that side. They stay valid while no pair has closed by more than the skin, that
+// is while twice the largest displacement since the lists were built, plus one more step's
+// travel, stays within kListSkin * support; then the particles are sorted and the lists
+// rebuilt. A larger skin rebuilds less often but lists more pairs that the passes reject
+// (docs/performance.md has the measured trade-off).
+constexpr double kListSkin = 0.1;
 
 double now() {
   using C = std::chrono::steady_clock;
@@ -36,7 +42,7 @@ Solver::Solver(const RunParameters& params, ParticleSet& particles)
                 "'; valid names are: cubic_spline, wendland_c2");
   h_ = params_.smoothingLength();
   support_ = params_.kernelSupportRadius();
-  cell_size_ = support_ * (1.0 + kCellSkin);
+  cell_size_ = support_ * (1.0 + kListSkin);
   sound_speed_ = params_.soundSpeed();
   shear_modulus_ = params_.material.shearModulus();
   time_ = params_.start_time;
@@ -53,12 +59,10 @@ void Solver::resizeScratch() {
   const std::size_t n = particles_.size();
   for (auto* v : {&hx_, &hy_, &hz_, &hvx_, &hvy_, &hvz_, &hrho_}) v->resize(n);
   for (auto& v : hs_) v.resize(n);
-  for (auto* d : {&d0_, &d1_}) {
-    for (auto* v : {&d->ax, &d->ay, &d->az, &d->drho}) v->resize(n);
-    for (auto& v : d->ds) v.resize(n);
-    if (coulomb_)
-      for (auto* v : {&d->push, &d->nx, &d->ny, &d->nz}) v->resize(n);
-  }
+  for (auto* v : {&deriv_.ax, &deriv_.ay, &deriv_.az, &deriv_.drho}) v->resize(n);
+  for (auto& v : deriv_.ds) v.resize(n);
+  if (coulomb_)
+    for (auto* v : {&deriv_.push, &deriv_.nx, &deriv_.ny, &deriv_.nz}) v->resize(n);
   for (auto& v : stress_over_rho2_) v.resize(n);
   kind_.resize(n);
 }
@@ -68,7 +72,7 @@ std::size_t Solver::bytesPerParticle() const {
   for (const auto& f : particles_.fields())
     fields += static_cast<std::size_t>(f.components) * (f.type == FieldType::Float64 ? 8 : 4);
   const std::size_t scratch =
-      (7 + 6) * 8 + 2 * (coulomb_ ? 14 : 10) * 8 + 6 * 8 + 4 /*kind*/ + 4 /*order*/;
+      (7 + 6) * 8 + (coulomb_ ? 14 : 10) * 8 + 6 * 8 + 4 /*kind*/ + 4 /*order*/;
   const std::size_t permute_buffer = 8;
   const std::size_t n = std::max<std::size_t>(particles_.size(), 1);
   return fields + scratch + permute_buffer + grid_.bytesPerParticle() + neighbours_.bytes() / n;
@@ -99,11 +103,17 @@ void Solver::sortParticles() {
   std::copy(k.begin(), k.end(), kind_.begin());
   // Wall particles with no sand within a cell take no part in the step: nothing reads them.
   grid_.markCellsNear([&](std::uint32_t j) { return kind_[j] == kSand; }, cells_near_sand_);
-  // Sand always; walls only where sand may reach them (their density sums read sand).
+  drift_ = 0;
+  // Sand always; walls only where sand may reach them (their density sums read sand). With
+  // integrated density a wall's list holds sand only: the continuity sum is all a wall
+  // computes, and it reads sand (walls do not move relative to each other).
   neighbours_.build(
       grid_, particles_.f64(field::kPosition, 0).data(), particles_.f64(field::kPosition, 1).data(),
       particles_.f64(field::kPosition, 2).data(), cell_size_,
-      [&](std::uint32_t p) { return kind_[p] == kSand || cells_near_sand_[grid_.cellOf(p)] != 0; });
+      [&](std::uint32_t p) { return kind_[p] == kSand || cells_near_sand_[grid_.cellOf(p)] != 0; },
+      [&](std::uint32_t listed, std::uint32_t j) {
+        return summation_ || kind_[listed] == kSand || kind_[j] == kSand;
+      });
   lists_current_ = true;
 }
 
@@ -190,10 +200,12 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
       const double inv_rho2 = no_slip ? 1.0 / (rhoi * rhoi) : 0.0;
       const double Si[6] = {s.s[0][i] * inv_rho2, s.s[1][i] * inv_rho2, s.s[2][i] * inv_rho2,
                             s.s[3][i] * inv_rho2, s.s[4][i] * inv_rho2, s.s[5][i] * inv_rho2};
-      forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+      // A plain loop, not forEachNeighbour: GCC does not inline that lambda inside the
+      // OpenMP region (perf showed the call per pair).
+      for (const std::uint32_t j : neighbours_.of(static_cast<std::uint32_t>(i))) {
         const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= r2max || static_cast<std::int64_t>(j) == i) return;
+        if (r2 >= r2max || static_cast<std::int64_t>(j) == i) continue;
         ++count;
         const double F = kernel.gradFactor(std::sqrt(r2));
         const double gx = F * dx, gy = F * dy, gz = F * dz;
@@ -222,7 +234,7 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
         } else {
           sum.momentum(mj, Aij, pi, gx, gy, gz);
         }
-      });
+      }
       if (coulomb_) {
         // The walls push along their (kernel-averaged) normal only; what they would add
         // along the wall is replaced by Coulomb friction, applied in advanceVelocity.
@@ -258,16 +270,16 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
       if (coulomb_) d.push[i] = 0.0;
       if (!summation_) {
         // Walls far from sand have empty neighbour lists (sortParticles), so this is free.
-        forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
-          if (kind_[j] != kSand) return;
+        // (Their lists hold sand only: sortParticles.)
+        for (const std::uint32_t j : neighbours_.of(static_cast<std::uint32_t>(i))) {
           const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
           const double r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 >= r2max) return;
+          if (r2 >= r2max) continue;
           ++count;
           const double F = kernel.gradFactor(std::sqrt(r2));
           sum.continuity(mass[j], vxi - s.vx[j], vyi - s.vy[j], vzi - s.vz[j], F * dx, F * dy,
                          F * dz);
-        });
+        }
       }
     }
     d.drho[i] = sum.drho;
@@ -306,8 +318,8 @@ double Solver::stableTimeStep(const State& s, const Derivatives& d) {
   const double vmax = std::sqrt(vmax2), amax = std::sqrt(amax2);
   double dt = params_.cfl * h_ / (sound_speed_ + vmax);
   if (amax > 0) dt = std::min(dt, params_.force_cfl * std::sqrt(h_ / amax));
-  // No pair may close by more than the cell skin within one step (see kCellSkin).
-  if (vmax > 0) dt = std::min(dt, kCellSkin * support_ / (2.0 * vmax));
+  // No particle may travel more than kStepTravel * support / 2 within one step.
+  if (vmax > 0) dt = std::min(dt, kStepTravel * support_ / (2.0 * vmax));
   stats_.max_speed = vmax;
   stats_.max_acceleration = amax;
   stats_.kinetic_energy = ke;
@@ -334,17 +346,18 @@ double Solver::applyReturnMap(double rho, Sym6& dev) const {
 
 void Solver::step() {
   double t0 = now();
-  sortParticles();
+  if (!lists_current_ || 2.0 * drift_ + kStepTravel * support_ > kListSkin * support_)
+    sortParticles();
   double t1 = now();
   phases_.sort += t1 - t0;
 
   const State cur = currentState();
   const State half = halfState();
-  evaluate(cur, d0_);
+  evaluate(cur, deriv_);
   double t2 = now();
   phases_.forces += t2 - t1;
 
-  const double dt = stableTimeStep(cur, d0_);
+  const double dt = stableTimeStep(cur, deriv_);
   if (dt < params_.min_time_step)
     throw GuardError(GuardKind::kTimeStepCollapse, step_, time_, -1, {0, 0, 0},
                      "stable time step " + std::to_string(dt) + " s is below the floor " +
@@ -358,15 +371,15 @@ void Solver::step() {
   // Predictor: half-step state from the derivatives at t^n.
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
-    half.rho[i] = cur.rho[i] + hdt * d0_.drho[i];
+    half.rho[i] = cur.rho[i] + hdt * deriv_.drho[i];
     if (kind_[i] == kSand) {
       half.x[i] = cur.x[i] + hdt * cur.vx[i];
       half.y[i] = cur.y[i] + hdt * cur.vy[i];
       half.z[i] = cur.z[i] + hdt * cur.vz[i];
       half.vx[i] = cur.vx[i], half.vy[i] = cur.vy[i], half.vz[i] = cur.vz[i];
-      advanceVelocity(d0_, i, hdt, half.vx[i], half.vy[i], half.vz[i]);
+      advanceVelocity(deriv_, i, hdt, half.vx[i], half.vy[i], half.vz[i]);
       Sym6 dev;
-      for (int c = 0; c < 6; ++c) dev[c] = cur.s[c][i] + hdt * d0_.ds[c][i];
+      for (int c = 0; c < 6; ++c) dev[c] = cur.s[c][i] + hdt * deriv_.ds[c][i];
       half.rho[i] = applyReturnMap(half.rho[i], dev);
       for (int c = 0; c < 6; ++c) half.s[c][i] = dev[c];
     } else {
@@ -380,30 +393,32 @@ void Solver::step() {
   double t3 = now();
   phases_.integrate += t3 - t2;
 
-  evaluate(half, d1_);
+  evaluate(half, deriv_);
   double t4 = now();
   phases_.forces += t4 - t3;
 
   // Corrector: advance t^n -> t^n+1 with the half-step derivatives.
   const double* mass = particles_.f64(field::kMass).data();
-  double wall_normal_force = 0;
-#pragma omp parallel for schedule(static) reduction(+ : wall_normal_force)
+  double wall_normal_force = 0, travel2 = 0;
+#pragma omp parallel for schedule(static) reduction(+ : wall_normal_force) reduction(max : travel2)
   for (std::int64_t i = 0; i < n; ++i) {
-    cur.rho[i] += dt * d1_.drho[i];
+    cur.rho[i] += dt * deriv_.drho[i];
     if (kind_[i] != kSand) continue;
-    if (coulomb_) wall_normal_force += mass[i] * std::max(d1_.push[i], 0.0);
+    if (coulomb_) wall_normal_force += mass[i] * std::max(deriv_.push[i], 0.0);
     double vhx = cur.vx[i], vhy = cur.vy[i], vhz = cur.vz[i];
-    advanceVelocity(d1_, i, hdt, vhx, vhy, vhz);
+    advanceVelocity(deriv_, i, hdt, vhx, vhy, vhz);
+    travel2 = std::max(travel2, dt * dt * (vhx * vhx + vhy * vhy + vhz * vhz));
     cur.x[i] += dt * vhx;
     cur.y[i] += dt * vhy;
     cur.z[i] += dt * vhz;
-    advanceVelocity(d1_, i, dt, cur.vx[i], cur.vy[i], cur.vz[i]);
+    advanceVelocity(deriv_, i, dt, cur.vx[i], cur.vy[i], cur.vz[i]);
     Sym6 dev;
-    for (int c = 0; c < 6; ++c) dev[c] = cur.s[c][i] + dt * d1_.ds[c][i];
+    for (int c = 0; c < 6; ++c) dev[c] = cur.s[c][i] + dt * deriv_.ds[c][i];
     cur.rho[i] = applyReturnMap(cur.rho[i], dev);
     for (int c = 0; c < 6; ++c) cur.s[c][i] = dev[c];
   }
   stats_.wall_normal_force = wall_normal_force;
+  drift_ += std::sqrt(travel2);
   time_ += dt;
   ++step_;
   double t5 = now();

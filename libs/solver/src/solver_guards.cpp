@@ -19,7 +19,7 @@ namespace scree::solver {
 namespace {
 
 // The wall-crossing check runs on steps 1, 1 + N, 1 + 2N, ... A step moves no particle by more
-// than kCellSkin * support / 2 = 0.03 dp (the time step bound in stableTimeStep), so in N = 8
+// than kStepTravel * support / 2 = 0.03 dp (the time step bound in stableTimeStep), so in N = 8
 // steps a grain moves at most 0.25 dp, while the band where a crossing grain is caught is
 // some 2 dp deep (see wallCrossings): it cannot slip through between two checks.
 constexpr long kWallCheckEvery = 8;
@@ -162,8 +162,8 @@ void Solver::checkGuards() {
                      "too large (lower time.cfl) or the material too stiff for dp");
 
   const bool warn = params_.guard_action == "warn";
-  // The neighbour lists are those of this step (positions moved by less than the cell skin
-  // since), absent before the first step and after a removal.
+  // The neighbour lists are valid for these positions (moved by less than the list skin since
+  // they were built), absent before the first step and after a removal.
   if (lists_current_ && (step_ - 1) % kWallCheckEvery == 0) {
     const auto crossings = params_.kernel == "wendland_c2" ? wallCrossings(WendlandC2(h_))
                                                            : wallCrossings(CubicSpline(h_));

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Neighbour lists built once per step from the cell grid and reused by every pass of that step
-// (summed density, and the predictor's and corrector's force passes). A cell scan visits
-// about 27 (1.025 x 2h)^3 / dp^3 = 400 candidates for some 55 neighbours; listing the pairs
-// within the support plus the cell skin once costs one scan instead of three.
+// Verlet neighbour lists built from the cell grid and reused by every pass of a step (summed
+// density, the predictor's and corrector's force passes) and by the steps after, until the
+// particles have moved too far (Solver::step). A cell scan visits some 27 (1.1 x 2h)^3 / dp^3
+// candidates for some 55 neighbours; a list holds about 1.1^3 x 55.
 //
-// The list radius is the cell size (support x (1 + skin)): the time step bound keeps every pair
-// from closing by more than the skin within a step, so no pair outside the list can come
-// inside the support before the next rebuild. The passes still test r < support exactly.
+// The list radius is the cell size (support x (1 + skin)): the solver rebuilds before any
+// pair can have closed by more than the skin, so no pair outside the list can come inside the
+// support before the next rebuild. The passes still test r < support exactly.
 // Entries keep the cell scan's order, so sums run in the same order as a direct scan and the
 // result does not depend on the thread count.
 #include <cstdint>
@@ -21,10 +21,10 @@ namespace scree::solver {
 class NeighbourList {
  public:
   // Lists, for every particle k with wanted(k), the candidates j (k itself included) with
-  // |x_k - x_j| < radius. Others get an empty list.
-  template <class Wanted>
+  // |x_k - x_j| < radius and keep(k, j). Others get an empty list.
+  template <class Wanted, class Keep>
   void build(const CellGrid& grid, const double* x, const double* y, const double* z, double radius,
-             Wanted&& wanted);
+             Wanted&& wanted, Keep&& keep);
 
   std::span<const std::uint32_t> of(std::uint32_t k) const {
     return {per_thread_[owner_[k]].data() + begin_[k], count_[k]};
@@ -42,7 +42,8 @@ class NeighbourList {
   std::vector<std::vector<std::uint32_t>> per_thread_;
   std::vector<std::uint32_t> begin_;  // offset of particle k's entries in its thread's buffer
   std::vector<std::uint32_t> count_;
-  std::vector<std::uint8_t> owner_;  // the thread whose buffer holds particle k's entries
+  std::vector<std::uint8_t> owner_;     // the thread whose buffer holds particle k's entries
+  std::vector<std::size_t> last_size_;  // entries per thread at the last build
 };
 
 }  // namespace scree::solver

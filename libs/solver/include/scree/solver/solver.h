@@ -59,6 +59,10 @@ class Solver {
   void checkGuards();
   const GuardWarnings& guardWarnings() const { return warnings_; }
   const RunParameters& params() const { return params_; }
+  // The next step sorts the particles and rebuilds the neighbour lists, as the first step of
+  // a new Solver does. sphrun calls it after each checkpoint, so that a run resumed from that
+  // checkpoint takes the same steps bit for bit.
+  void rebuildListsNextStep() { lists_current_ = false; }
   std::size_t bytesPerParticle() const;
 
  private:
@@ -108,10 +112,12 @@ class Solver {
   NeighbourList neighbours_;
   std::vector<std::int32_t> kind_;             // cached after each sort
   std::vector<std::uint8_t> cells_near_sand_;  // per cell, after each sort
-  // Scratch, sized once: half-step state, two sets of derivatives, sigma/rho^2 per particle.
+  // Scratch, sized once: half-step state, the derivatives, sigma/rho^2 per particle.
   std::vector<double> hx_, hy_, hz_, hvx_, hvy_, hvz_, hrho_;
   std::array<std::vector<double>, 6> hs_;
-  Derivatives d0_, d1_;
+  // One set of derivatives serves both passes: the predictor has used the first pass's
+  // before the second pass overwrites them, and the corrector reads the second's only.
+  Derivatives deriv_;
   std::array<std::vector<double>, 6> stress_over_rho2_;
   bool summation_ = true;     // density_model == "summation"
   bool coulomb_ = false;      // boundary_model == "coulomb"
@@ -121,6 +127,7 @@ class Solver {
   StepStats stats_;
   PhaseSeconds phases_;
   bool lists_current_ = false;  // grid and neighbour lists match the particles' order
+  double drift_ = 0;  // the sum over steps since the lists were built of the largest travel, m
   GuardWarnings warnings_;
   std::array<long, 5> warnings_printed_{};  // per GuardKind, from kNotFinite
 };
