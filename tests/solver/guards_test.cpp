@@ -97,9 +97,9 @@ TEST(Guards, GrainInsideTheWallLayersTripsWallCrossing) {
 
 TEST(Guards, SandOnTheFloorAndAGrainPastTheRimDoNotTrip) {
   ParticleSet s = floorScene();
-  // Past the rim (the shifted second layer reaches furthest, to x = 6.5 dp), 0.7 dp below
-  // that layer's plane and 0.3 dp from its rim particle's normal line: behind that particle
-  // by (a) of the criterion (solver_guards.cpp), but beside the wall, not in it.
+  // Past the rim (the shifted second layer reaches furthest, to x = 6.0 dp), 0.7 dp below
+  // that layer's plane and 0.8 dp beyond its rim particle: at the wall's depth but beside it,
+  // not in it, so no guard may trip (the criterion is in solver_guards.cpp).
   add(s, 6.8 * kDp, 1.0 * kDp, -2.2 * kDp, kSand);
   Solver solver(parameters("stop"), s);
   for (int k = 0; k < 40; ++k) EXPECT_NO_THROW(solver.step()) << "step " << k + 1;
