@@ -9,20 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "fuzz_util.h"
 #include "scree/core/config.h"
 #include "scree/core/error.h"
 #include "scree/core/run_parameters.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string bytes(reinterpret_cast<const char*>(data), size);
-  std::size_t at = bytes.find('\0');
-  const std::string text = bytes.substr(0, at);
-  std::vector<std::string> overrides;
-  while (at != std::string::npos && overrides.size() < 8) {
-    const std::size_t next = bytes.find('\0', at + 1);
-    overrides.push_back(bytes.substr(at + 1, next == std::string::npos ? next : next - at - 1));
-    at = next;
-  }
+  auto [text, overrides] = scree::fuzz::splitCaseInput(data, size);
   try {
     const auto file = scree::CaseFile::fromString(text, "fuzz.yaml", overrides);
     const auto root = file.root();
