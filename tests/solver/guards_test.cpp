@@ -106,6 +106,35 @@ TEST(Guards, SandOnTheFloorAndAGrainPastTheRimDoNotTrip) {
   EXPECT_EQ(solver.guardWarnings().total(), 0);
 }
 
+// Two plates 2 dp thick (as a 2 cm stake at dp 1 cm) standing on the floor, 2 dp apart, and
+// a grain on the floor in the gap: 2.4 dp behind the far face of one plate along its normal,
+// within dp/2 of that normal line, walls all round, but in front of the near face (whose
+// normal points the other way). stake_rows_case2 at dp 10 mm stopped on such a grain.
+TEST(Guards, AGrainInTheGapBetweenThinPlatesDoesNotTrip) {
+  ParticleSet s = floorScene();
+  const std::size_t first_plate_particle = s.size();
+  for (int k = 0; k < 3; ++k)
+    for (int i = -2; i < 2; ++i)
+      for (const double y : {-2.5, -1.5, 1.5, 2.5}) {
+        add(s, (i + 0.5) * kDp, y * kDp, (k + 0.5) * kDp, kWall);
+        // Faces towards the gap (|y| = 1.5 dp) face it, the far faces face away.
+        const std::size_t p = s.size() - 1;
+        s.f64(field::kNormal, 2)[p] = 0.0;
+        s.f64(field::kNormal, 1)[p] = y < 0 ? (y < -2 ? -1.0 : 1.0) : (y > 2 ? 1.0 : -1.0);
+      }
+  ASSERT_GT(s.size(), first_plate_particle);
+  // The floor's own sand sits where the plates now are: keep only this grain.
+  std::vector<std::uint32_t> kept;
+  const auto kind = s.i32(field::kKind);
+  for (std::size_t p = 0; p < s.size(); ++p)
+    if (kind[p] != kSand) kept.push_back(static_cast<std::uint32_t>(p));
+  s.keep(kept);
+  add(s, 0.07 * kDp, 0.1 * kDp, 0.5 * kDp, kSand);
+  Solver solver(parameters("stop"), s);
+  for (int k = 0; k < 9; ++k) EXPECT_NO_THROW(solver.step()) << "step " << k + 1;
+  EXPECT_EQ(solver.guardWarnings().total(), 0);
+}
+
 TEST(Guards, WarnCountsAWallCrossingAndGoesOn) {
   ParticleSet s = floorScene();
   add(s, 3.5 * kDp, 3.5 * kDp, -2.0 * kDp, kSand);

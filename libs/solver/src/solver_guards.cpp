@@ -48,6 +48,10 @@ bool Solver::densityPlausible(double ratio) const {
 //      the solid side of the nearest wall particle", (a) does not flag sand above a convex
 //      edge (the top of a stake, a chute's lip): that sand is beside the edge particles,
 //      not behind them, though it is on the solid side of their sideways normals;
+//  (c) i is not in front of (d > 0 along the normal, within dp/2 of its line) a wall particle
+//      whose normal opposes j's (n . n_j < -1/2): the far face of a wall thinner than the
+//      support, seen from the gap beside it, satisfies (a) while the near face shows i is
+//      outside (stake_rows_case2 at dp 10 mm tripped on it in the gap between two stakes);
 //  (b) the walls hold more than half of the kernel-weighted mass about i (its own included):
 //      sum_walls m_j W_ij > 1/2 sum_all m_j W_ij. A grain that falls past the rim of a floor
 //      is below the rim particles' plane and may be within dp/2 of one's normal line, but
@@ -57,7 +61,7 @@ bool Solver::densityPlausible(double ratio) const {
 // layer once more than 0.9 dp past that layer's centres, and stays caught until it is a
 // support radius beyond the last layer. Walls thinner than 2 dp (below the resolution) or
 // with wrong normals can trip it; the message says so. Only sand with a wall particle in its
-// neighbour list is examined, and (b) is evaluated only where (a) holds, so a check costs
+// neighbour list is examined, and (c) and (b) are evaluated only where (a) holds, so a check costs
 // less than a tenth of a density sum. Returns the crossing particles in index order.
 template <class Kernel>
 std::vector<std::int64_t> Solver::wallCrossings(const Kernel& kernel) const {
@@ -74,14 +78,29 @@ std::vector<std::int64_t> Solver::wallCrossings(const Kernel& kernel) const {
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (kind_[i] != kSand) continue;
-    bool behind = false;
-    forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
-      if (behind || kind_[j] == kSand) return;
+    // Where i is relative to wall particle j along j's normal line: -1 behind it by more
+    // than 0.9 dp, +1 in front of it, 0 otherwise or off the line (more than dp/2 from it).
+    auto side = [&](std::uint32_t j) {
       const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
       const double d = dx * nx[j] + dy * ny[j] + dz * nz[j];
-      if (d >= -0.9 * dp) return;
       const double lx = dx - d * nx[j], ly = dy - d * ny[j], lz = dz - d * nz[j];
-      behind = lx * lx + ly * ly + lz * lz < half * half;
+      if (lx * lx + ly * ly + lz * lz >= half * half) return 0;
+      return d < -0.9 * dp ? -1 : (d > 0 ? 1 : 0);
+    };
+    bool behind = false;
+    forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t k) {
+      if (behind || kind_[k] == kSand || side(k) >= 0) return;
+      // (c) Not in front of a facing particle: a wall thinner than the support (a 2 cm stake
+      // at dp 1 cm is 2 particles thick) puts the far face's particles within reach of sand
+      // in the gap beside it, "behind" them by 2.4 dp, while that sand is in front of the
+      // near face, whose normal points the other way.
+      bool facing = false;
+      forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+        if (facing || kind_[j] == kSand) return;
+        const double dot = nx[j] * nx[k] + ny[j] * ny[k] + nz[j] * nz[k];
+        facing = dot < -0.5 && side(j) > 0;
+      });
+      behind = !facing;
     });
     if (!behind) continue;
     double wall = 0, all = 0;
