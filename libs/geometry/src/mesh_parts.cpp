@@ -130,18 +130,20 @@ TriangleMesh loadMeshPart(const ConfigNode& part, double dp, MeshPartReport& rep
                   report.file.c_str(), size[0], size[1], size[2]);
     report.warnings.push_back(buf);
   }
+  // The area (for the particle budget of a wall) and the area-weighted normal, which says
+  // which way an open surface faces so that the user can choose `side:`.
+  Vec3 normal{0, 0, 0};
+  double area = 0;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    const Vec3 n{(b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
+                 (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
+                 (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])};
+    for (int k = 0; k < 3; ++k) normal[k] += 0.5 * n[k];
+    area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+  report.area = area;
   if (!report.check.closed()) {
-    // Which way an open surface faces, so that the user can choose `side:`.
-    Vec3 normal{0, 0, 0};
-    double area = 0;
-    for (const auto& t : mesh.triangles) {
-      const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-      const Vec3 n{(b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
-                   (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
-                   (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])};
-      for (int k = 0; k < 3; ++k) normal[k] += 0.5 * n[k];
-      area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    }
     if (area > 0)
       for (auto& x : normal) x /= area;
     report.notes.push_back("open surface of " + std::to_string(area) + " m^2, mean face normal " +
@@ -404,15 +406,7 @@ std::vector<LatticePoint> meshWallPoints(const ConfigNode& wall, double dp, int 
       name + (wall.has("side")
                   ? ""
                   : " (default for a" + std::string(closed ? " closed" : "n open") + " mesh)");
-  double area = 0;
-  for (const auto& t : mesh.triangles) {
-    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
-    const Vec3 e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    area += 0.5 * std::sqrt(std::pow(e1[1] * e2[2] - e1[2] * e2[1], 2) +
-                            std::pow(e1[2] * e2[0] - e1[0] * e2[2], 2) +
-                            std::pow(e1[0] * e2[1] - e1[1] * e2[0], 2));
-  }
-  budget.check(wall, "file", area * layers / (dp * dp), dp,
+  budget.check(wall, "file", report.area * layers / (dp * dp), dp,
                "the surface's area times its layers over dp^2");
   const MeshQuery query(mesh);
   auto points = latticeWallBand(query, dp, layers, side, report.check.signed_volume >= 0);

@@ -17,6 +17,27 @@
 namespace scree::geometry {
 namespace {
 
+// Where the line through p along `axis` crosses triangle (a, b, c), from its 2-D barycentric
+// coordinates in the plane of the two other axes, in plain arithmetic (no CGAL
+// construction): the crossing's coordinate along axis in x. A triangle seen edge-on, or one
+// the line misses (beyond a round-off slack), is no crossing.
+// (Vertices as Vec3 or CGAL points: both index their coordinates with [].)
+template <class Point>
+bool axisLineCrossing(const Vec3& p, int axis, const Point& a, const Point& b, const Point& c,
+                      double& x) {
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  const double det = (b[u] - a[u]) * (c[v] - a[v]) - (c[u] - a[u]) * (b[v] - a[v]);
+  if (det == 0) return false;
+  const double pu = p[u] - a[u], pv = p[v] - a[v];
+  const double l1 = (pu * (c[v] - a[v]) - (c[u] - a[u]) * pv) / det;
+  const double l2 = ((b[u] - a[u]) * pv - pu * (b[v] - a[v])) / det;
+  const double l0 = 1.0 - l1 - l2;
+  constexpr double kSlack = 1e-12;
+  if (l0 < -kSlack || l1 < -kSlack || l2 < -kSlack) return false;
+  x = l0 * a[axis] + l1 * b[axis] + l2 * c[axis];
+  return true;
+}
+
 // Plain double arithmetic: the AABB traversal is the hot loop, and the ray vote (not exact
 // predicates) is what makes the inside test robust.
 using Kernel = CGAL::Simple_cartesian<double>;
@@ -195,7 +216,6 @@ MeshQuery::~MeshQuery() = default;
 const TriangleMesh& MeshQuery::mesh() const { return impl_->mesh; }
 
 bool MeshQuery::Impl::segmentSaysInside(const Vec3& p, int axis, std::vector<double>& t) const {
-  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
   int idx[3] = {cellIndex(p[0], 0), cellIndex(p[1], 1), cellIndex(p[2], 2)};
   t.clear();
   bool end_inside = false;
@@ -212,19 +232,9 @@ bool MeshQuery::Impl::segmentSaysInside(const Vec3& p, int axis, std::vector<dou
       break;
     }
     for (std::uint32_t r = cell_first[c]; r < cell_first[c + 1]; ++r) {
-      // Where the line through p along axis meets the triangle, from its 2-D barycentric
-      // coordinates in the (u, v) plane (as lineCrossings); a triangle seen edge-on is none.
       const auto& tri = triangles[cell_triangles[r]];
-      const auto &a = tri[0], &b = tri[1], &cc = tri[2];
-      const double det = (b[u] - a[u]) * (cc[v] - a[v]) - (cc[u] - a[u]) * (b[v] - a[v]);
-      if (det == 0) continue;
-      const double pu = p[u] - a[u], pv = p[v] - a[v];
-      const double l1 = (pu * (cc[v] - a[v]) - (cc[u] - a[u]) * pv) / det;
-      const double l2 = ((b[u] - a[u]) * pv - pu * (b[v] - a[v])) / det;
-      const double l0 = 1.0 - l1 - l2;
-      constexpr double kSlack = 1e-12;
-      if (l0 < -kSlack || l1 < -kSlack || l2 < -kSlack) continue;
-      const double x = l0 * a[axis] + l1 * b[axis] + l2 * cc[axis];
+      double x = 0;
+      if (!axisLineCrossing(p, axis, tri[0], tri[1], tri[2], x)) continue;
       // Counted in the one cell that holds the crossing (a triangle is listed in every cell
       // its box touches), and only ahead of p.
       if (x <= p[axis] || cellIndex(x, axis) != idx[axis]) continue;
@@ -325,21 +335,13 @@ void MeshQuery::lineCrossings(const Vec3& origin, int axis, std::vector<double>&
   std::vector<Triangles::const_iterator> hits;
   m.tree.all_intersected_primitives(segment, std::back_inserter(hits));
   for (const auto it : hits) {
-    // The crossing from the triangle's 2-D barycentric coordinates in the (u, v) plane, in
-    // plain arithmetic (no CGAL construction); a triangle seen edge-on is no crossing.
     const auto& tri =
         m.mesh.triangles[m.mesh_index[static_cast<std::size_t>(it - m.triangles.cbegin())]];
     const Vec3 &a = m.mesh.vertices[tri[0]], &b = m.mesh.vertices[tri[1]],
                &c = m.mesh.vertices[tri[2]];
-    const double det = (b[u] - a[u]) * (c[v] - a[v]) - (c[u] - a[u]) * (b[v] - a[v]);
-    if (det == 0) continue;
-    const double pu = origin[u] - a[u], pv = origin[v] - a[v];
-    const double l1 = (pu * (c[v] - a[v]) - (c[u] - a[u]) * pv) / det;
-    const double l2 = ((b[u] - a[u]) * pv - pu * (b[v] - a[v])) / det;
-    const double l0 = 1.0 - l1 - l2;
-    constexpr double kSlack = 1e-12;
-    if (l0 < -kSlack || l1 < -kSlack || l2 < -kSlack) continue;
-    t.push_back(l0 * a[axis] + l1 * b[axis] + l2 * c[axis] - origin[axis]);
+    double x = 0;
+    if (!axisLineCrossing(origin, axis, a, b, c, x)) continue;
+    t.push_back(x - origin[axis]);
   }
   std::sort(t.begin(), t.end());
   // A line through an edge shared by two triangles meets both at one place: one crossing.

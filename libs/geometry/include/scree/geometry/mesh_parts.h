@@ -33,6 +33,7 @@ struct MeshPartReport {
   std::vector<std::string> warnings;  // also sent to the log by the scene builder
   std::string side;                   // walls only
   double lowest_height = 0;           // fills: the lowest vertex's height along `up`, m
+  double area = 0;                    // the surface's area after the transform, m^2
 };
 
 // Reads the keys of a `shape: mesh` part and returns the transformed mesh in metres, checked
