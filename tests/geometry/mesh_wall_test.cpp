@@ -143,7 +143,7 @@ TEST(MeshWall, VCornerHasNoGapAndStaysBelowTheSurface) {
     ASSERT_LT(x[2], std::abs(x[0]) * slope + 1e-12) << "a wall particle above the V";
     if (std::abs(x[0]) < kDp && x[1] > 0.02 && x[1] < 0.08)
       lowest_under_crease = std::min(lowest_under_crease, x[2]);
-    ASSERT_GT(p.normal[2], 0.0);  // normals point up into the V
+    ASSERT_GT(p.normal[2], 0.0) << x[0] << " " << x[1] << " " << x[2];  // normals point up into the V
   }
   EXPECT_NEAR(lowest_under_crease, -kLayers * kDp, kDp);
 }
@@ -163,6 +163,51 @@ TEST(MeshWall, ThinPlateIsSolid) {
   EXPECT_EQ(gaps.missing, 0u);
   EXPECT_LE(gaps.worst_fluid_gap, kDp * (1 + 1e-9));  // one lattice step
   EXPECT_LE(largestSurfaceGap(plate, wall), std::sqrt(3.0) * kDp);
+}
+
+// A gate across a chute, as in the cylinder chute: floor z = 0 (flow above), a side wall
+// y = -0.1 (flow at y > -0.1) and a gate plate x = 0.1 from z = 0.02 up (the hopper at x <
+// 0.1, solid behind it), three open rectangles with normals into the flow. Behind the gate,
+// its layers must run right up to the side wall: those points are nearer the side wall, on
+// its flow side, and a rule that asks the nearest face alone leaves a hole there (grains
+// crossed into the gate through it at dp 4 mm). No wall particle is in the flow: not in the
+// hopper, not under the gate's lower edge.
+TEST(MeshWall, GateMeetingASideWallHasItsLayersUpToTheWall) {
+  TriangleMesh chute;
+  const auto rectangle = [&](const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+    const auto base = static_cast<std::uint32_t>(chute.vertices.size());
+    chute.vertices.insert(chute.vertices.end(), {a, b, c, d});
+    chute.triangles.push_back({base, base + 1, base + 2});
+    chute.triangles.push_back({base, base + 2, base + 3});
+  };
+  rectangle({0, -0.1, 0}, {0.2, -0.1, 0}, {0.2, 0.1, 0}, {0, 0.1, 0});          // normal +z
+  rectangle({0, -0.1, 0}, {0, -0.1, 0.1}, {0.2, -0.1, 0.1}, {0.2, -0.1, 0});    // normal +y
+  rectangle({0.1, -0.1, 0.02}, {0.1, -0.1, 0.1}, {0.1, 0.1, 0.1}, {0.1, 0.1, 0.02});  // -x
+  const MeshQuery query(chute);
+  const auto wall = latticeWallBand(query, kDp, kLayers, WallSide::below, true);
+  std::set<std::array<long, 3>> in_wall;
+  for (const auto& p : wall) {
+    const auto& x = p.position;
+    in_wall.insert({std::lround(x[0] / kDp - 0.5), std::lround(x[1] / kDp - 0.5),
+                    std::lround(x[2] / kDp - 0.5)});
+    const bool in_flow = x[2] > 0 && x[1] > -0.1 && (x[0] < 0.1 || x[2] < 0.02);
+    ASSERT_FALSE(in_flow) << "a wall particle in the flow at (" << x[0] << ", " << x[1] << ", "
+                          << x[2] << ")";
+  }
+  // Behind the gate: x in (0.1, 0.1 + 3 dp), across the whole chute, clear of the gate's
+  // upper and lower edges (whose layers stop at the rim).
+  std::size_t behind = 0, missing = 0, missing_near_side_wall = 0;
+  for (long i = 20; i < 23; ++i)
+    for (long j = -20; j < 20; ++j)
+      for (long k = 5; k < 19; ++k) {
+        ++behind;
+        if (in_wall.count({i, j, k})) continue;
+        ++missing;
+        if (j < -20 + kLayers) ++missing_near_side_wall;
+      }
+  EXPECT_EQ(behind, 3u * 40 * 14);
+  EXPECT_EQ(missing_near_side_wall, 0u);
+  EXPECT_EQ(missing, 0u);
 }
 
 // Two walls of particles on the lattice, surfaces at z = 0 (solid below) and z = 0.03 m

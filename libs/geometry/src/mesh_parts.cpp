@@ -300,33 +300,56 @@ std::vector<LatticePoint> latticeWallBand(const MeshQuery& query, double dp, int
                ? x.key < y.key
                : (x.distance2 != y.distance2 ? x.distance2 < y.distance2 : x.triangle < y.triangle);
   });
+  // A point's side: for a closed surface, inside or not; for an open one, the side of its
+  // nearest triangle, and nothing beyond the surface's rim. Where the nearest says "sand side",
+  // a farther triangle over which the point lies (its closest point is the foot of the
+  // perpendicular) may still put it behind its face: where a plate meets a wall at its back,
+  // e.g. a gate across a chute, the gate's layers near the side wall are nearer the side wall,
+  // on its sand side, and the nearest alone would leave a hole in the gate there. Only a foot
+  // inside the farther triangle counts: a closest point on its edge would let a point beyond
+  // the plate's rim (under the gate) through a neighbour's shared edge.
   std::vector<LatticePoint> out;
-  for (std::size_t r = 0; r < reaches.size(); ++r) {
-    if (r > 0 && reaches[r].key == reaches[r - 1].key) continue;
-    const auto idx = latticeIndices(reaches[r].key);
+  const bool open_side = side == WallSide::below || side == WallSide::above;
+  for (std::size_t first = 0, last = 0; first < reaches.size(); first = last) {
+    last = first + 1;
+    while (last < reaches.size() && reaches[last].key == reaches[first].key) ++last;
+    const auto idx = latticeIndices(reaches[first].key);
     const Vec3 p{site(idx[0], dp), site(idx[1], dp), site(idx[2], dp)};
-    const auto& t = mesh.triangles[reaches[r].triangle];
-    const ClosestPoint q = query.describeClosest(
-        p, closestPointOnTriangle(p, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]),
-        reaches[r].triangle);
-    const Vec3 away{p[0] - q.point[0], p[1] - q.point[1], p[2] - q.point[2]};
-    const double along =
-        away[0] * q.pseudo_normal[0] + away[1] * q.pseudo_normal[1] + away[2] * q.pseudo_normal[2];
     bool solid = false;
-    switch (side) {
-      case WallSide::inside:
-        solid = query.inside(p);
-        break;
-      case WallSide::outside:
-        solid = !query.inside(p);
-        break;
-      // The layers of an open surface end at its rim: nothing is laid beyond its edges.
-      case WallSide::below:
-        solid = along < 0 && !q.on_rim;
-        break;
-      case WallSide::above:
-        solid = along > 0 && !q.on_rim;
-        break;
+    ClosestPoint q;
+    Vec3 away{};
+    for (std::size_t r = first; r < (open_side ? last : first + 1) && !solid; ++r) {
+      const auto& t = mesh.triangles[reaches[r].triangle];
+      const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+      q = query.describeClosest(p, closestPointOnTriangle(p, a, b, c), reaches[r].triangle);
+      away = {p[0] - q.point[0], p[1] - q.point[1], p[2] - q.point[2]};
+      if (r > first && q.distance > 1e-9 * dp) {
+        const Vec3 e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]},
+            e2{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+        const Vec3 n{e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                     e1[0] * e2[1] - e1[1] * e2[0]};
+        const double n_length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        const double to_plane = std::abs(away[0] * n[0] + away[1] * n[1] + away[2] * n[2]);
+        if (to_plane < (1 - 1e-9) * q.distance * n_length) continue;  // foot outside it
+      }
+      const double along = away[0] * q.pseudo_normal[0] + away[1] * q.pseudo_normal[1] +
+                           away[2] * q.pseudo_normal[2];
+      switch (side) {
+        case WallSide::inside:
+          solid = query.inside(p);
+          break;
+        case WallSide::outside:
+          solid = !query.inside(p);
+          break;
+        // The layers of an open surface end at its rim: nothing is laid beyond its edges.
+        case WallSide::below:
+          solid = along < 0 && !q.on_rim;
+          break;
+        case WallSide::above:
+          solid = along > 0 && !q.on_rim;
+          break;
+      }
+      if (!solid && r == first && q.on_rim) break;  // beyond the rim of its nearest
     }
     if (!solid) continue;
     Vec3 normal{};
