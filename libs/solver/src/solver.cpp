@@ -103,6 +103,20 @@ void Solver::sortParticles() {
   std::copy(k.begin(), k.end(), kind_.begin());
   // Wall particles with no sand within a cell take no part in the step: nothing reads them.
   grid_.markCellsNear([&](std::uint32_t j) { return kind_[j] == kSand; }, cells_near_sand_);
+  active_.clear();
+  for (std::uint32_t i = 0; i < kind_.size(); ++i)
+    if (kind_[i] == kSand || cells_near_sand_[grid_.cellOf(i)]) active_.push_back(i);
+  // Walls never move, so a wall's half-step position is its position. The predictor writes it
+  // for active walls only, and a summed density of an active wall reads walls beyond the
+  // active cells: they get it here, once per sort.
+  {
+    const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
+               z = particles_.f64(field::kPosition, 2);
+    std::copy(x.begin(), x.end(), hx_.begin());
+    std::copy(y.begin(), y.end(), hy_.begin());
+    std::copy(z.begin(), z.end(), hz_.begin());
+  }
+  check_all_ = true;
   drift_ = 0;
   // Sand always; walls only where sand may reach them (their density sums read sand). With
   // integrated density a wall's list holds sand only: the continuity sum is all a wall
@@ -122,9 +136,10 @@ void Solver::sortParticles() {
 void Solver::prepareStress(const State& s) {
   const double rho0 = params_.material.density;
   const double K = params_.bulk_modulus;
-  const auto n = static_cast<std::int64_t>(particles_.size());
+  const auto na = static_cast<std::int64_t>(active_.size());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::int64_t i = active_[static_cast<std::size_t>(a)];
     const double rho = s.rho[i];
     const double inv = 1.0 / (rho * rho);
     double p = K * (rho / rho0 - 1.0);
@@ -151,13 +166,12 @@ void Solver::prepareStress(const State& s) {
 // (zero for cohesionless sand), which is the free-surface condition such a soil needs.
 template <class Kernel>
 void Solver::sumDensity(const Kernel& kernel, const State& s) {
-  const auto n = static_cast<std::int64_t>(particles_.size());
+  const auto na = static_cast<std::int64_t>(active_.size());
   const double* mass = particles_.f64(field::kMass).data();
   const double r2max = support_ * support_;
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (kind_[i] != kSand && !cells_near_sand_[grid_.cellOf(static_cast<std::uint32_t>(i))])
-      continue;
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::int64_t i = active_[static_cast<std::size_t>(a)];
     const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
     double rho = 0;
     forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
@@ -173,7 +187,7 @@ template <class Kernel>
 void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
   if (summation_) sumDensity(kernel, s);
   prepareStress(s);
-  const auto n = static_cast<std::int64_t>(particles_.size());
+  const auto na = static_cast<std::int64_t>(active_.size());
   const double* mass = particles_.f64(field::kMass).data();
   const double r2max = support_ * support_;
   const ArtificialViscosity viscosity{params_.viscosity_alpha, params_.viscosity_beta,
@@ -186,7 +200,8 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
   const double* wall_nz = particles_.f64(field::kNormal, 2).data();
   std::uint64_t pairs = 0;
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::int64_t i = active_[static_cast<std::size_t>(a)];
     const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
     const double vxi = s.vx[i], vyi = s.vy[i], vzi = s.vz[i];
     const double rhoi = s.rho[i];
@@ -303,11 +318,12 @@ void Solver::sumDensity(const State& s) {
 }
 
 double Solver::stableTimeStep(const State& s, const Derivatives& d) {
-  const auto n = static_cast<std::int64_t>(particles_.size());
+  const auto na = static_cast<std::int64_t>(active_.size());
   double vmax2 = 0, amax2 = 0, ke = 0;
   const double* mass = particles_.f64(field::kMass).data();
 #pragma omp parallel for schedule(static) reduction(max : vmax2, amax2) reduction(+ : ke)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::int64_t i = active_[static_cast<std::size_t>(a)];
     if (kind_[i] != kSand) continue;
     const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
     const double a2 = d.ax[i] * d.ax[i] + d.ay[i] * d.ay[i] + d.az[i] * d.az[i];
@@ -365,12 +381,13 @@ void Solver::step() {
                          " s (guards.min_time_step): look for particles being squeezed or "
                          "accelerated violently in the last frame");
   stats_.dt = dt;
-  const auto n = static_cast<std::int64_t>(particles_.size());
+  const auto na = static_cast<std::int64_t>(active_.size());
   const double hdt = 0.5 * dt;
 
   // Predictor: half-step state from the derivatives at t^n.
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::int64_t i = active_[static_cast<std::size_t>(a)];
     half.rho[i] = cur.rho[i] + hdt * deriv_.drho[i];
     if (kind_[i] == kSand) {
       half.x[i] = cur.x[i] + hdt * cur.vx[i];
@@ -401,7 +418,8 @@ void Solver::step() {
   const double* mass = particles_.f64(field::kMass).data();
   double wall_normal_force = 0, travel2 = 0;
 #pragma omp parallel for schedule(static) reduction(+ : wall_normal_force) reduction(max : travel2)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::int64_t i = active_[static_cast<std::size_t>(a)];
     cur.rho[i] += dt * deriv_.drho[i];
     if (kind_[i] != kSand) continue;
     if (coulomb_) wall_normal_force += mass[i] * std::max(deriv_.push[i], 0.0);

@@ -75,8 +75,10 @@ std::vector<std::int64_t> Solver::wallCrossings(const Kernel& kernel) const {
   const double* mass = particles_.f64(field::kMass).data();
   const double dp = params_.particle_spacing, half = 0.5 * dp, r2max = support_ * support_;
   std::vector<std::uint8_t> crossed(static_cast<std::size_t>(n), 0);
+  const auto na = static_cast<std::int64_t>(active_.size());
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t a = 0; a < na; ++a) {
+    const std::int64_t i = active_[static_cast<std::size_t>(a)];
     if (kind_[i] != kSand) continue;
     // Where i is relative to wall particle j along j's normal line: -1 behind it by more
     // than 0.9 dp, +1 in front of it, 0 otherwise or off the line (more than dp/2 from it).
@@ -162,11 +164,19 @@ void Solver::checkGuards() {
   // First offender of each kind in index order, and how many there are.
   std::int64_t nonfinite = n, outside = n, dense = n;
   long outside_count = 0, dense_count = 0;
+  const double* dev[6];
+  for (int c = 0; c < 6; ++c) dev[c] = particles_.f64(field::kDeviatoricStress, c).data();
+  // Only the active particles change in a step (active_); all are checked after a sort, so
+  // that a scene's particles are all checked on the first step.
+  const bool check_all = check_all_;
+  check_all_ = false;
+  const auto count = check_all ? n : static_cast<std::int64_t>(active_.size());
 #pragma omp parallel for schedule(static) reduction(min : nonfinite, outside, dense) \
     reduction(+ : outside_count, dense_count)
-  for (std::int64_t i = 0; i < n; ++i) {
+  for (std::int64_t a = 0; a < count; ++a) {
+    const std::int64_t i = check_all ? a : active_[static_cast<std::size_t>(a)];
     double sum = x[i] + y[i] + z[i] + vx[i] + vy[i] + vz[i] + rho[i];
-    for (int c = 0; c < 6; ++c) sum += particles_.f64(field::kDeviatoricStress, c)[i];
+    for (int c = 0; c < 6; ++c) sum += dev[c][i];
     if (!std::isfinite(sum)) nonfinite = std::min(nonfinite, i);
     const bool inside = x[i] >= lo[0] && x[i] <= hi[0] && y[i] >= lo[1] && y[i] <= hi[1] &&
                         z[i] >= lo[2] && z[i] <= hi[2];

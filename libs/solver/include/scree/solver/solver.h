@@ -112,6 +112,12 @@ class Solver {
   NeighbourList neighbours_;
   std::vector<std::int32_t> kind_;             // cached after each sort
   std::vector<std::uint8_t> cells_near_sand_;  // per cell, after each sort
+  // The particles a step works on, ascending, after each sort: the sand and the walls in cells
+  // near it. The others are walls that no list reads and whose state cannot change, so every
+  // per-particle pass skips them; a scene's far walls (a long panel, a wide plane) then cost
+  // only their share of the sort.
+  std::vector<std::uint32_t> active_;
+  bool check_all_ = true;  // the next guard check covers every particle (set by each sort)
   // Scratch, sized once: half-step state, the derivatives, sigma/rho^2 per particle.
   std::vector<double> hx_, hy_, hz_, hvx_, hvy_, hvz_, hrho_;
   std::array<std::vector<double>, 6> hs_;
