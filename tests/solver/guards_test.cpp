@@ -135,6 +135,43 @@ TEST(Guards, AGrainInTheGapBetweenThinPlatesDoesNotTrip) {
   EXPECT_EQ(solver.guardWarnings().total(), 0);
 }
 
+// A lone grain (a splash ahead of the front) beside the corner of a 2 cm stake at dp 1 cm,
+// in front of it: the wall particles within 1.1 support of it as sphprep laid them for
+// stake_rows_case2 (the stake's faces tilted 20 deg with the panel, so the lattice makes a
+// staircase), positions relative to the grain in dp, outward normals. The grain is 2.3 dp
+// behind a far-face particle, within dp/2 of its normal line and off every near-face line,
+// so (a) holds and (c) does not save it; its walls (0.19 rho0) outweighed half its sum
+// (its own weight is 0.18 rho0), and the run stopped at t = 0.86 s. It has not crossed.
+TEST(Guards, ALoneGrainBesideAThinStakeDoesNotTrip) {
+  ParticleSet s;
+  addStandardFields(s);
+  struct Placed {
+    double x, y, z, nx, ny, nz;
+  };
+  const Placed walls[] = {
+      {-0.959, -0.151, -2.204, +0.342, 0, +0.940}, {-0.959, +0.849, -2.204, +0.342, 0, +0.940},
+      {+0.041, -1.151, -2.204, +0.342, 0, +0.940}, {+0.041, -0.151, -2.204, +0.342, 0, +0.940},
+      {+0.041, +0.849, -2.204, +0.342, 0, +0.940}, {+0.041, -1.151, -1.204, -0.940, 0, +0.342},
+      {+0.041, -0.151, -1.204, -0.940, 0, +0.342}, {+1.041, -1.151, -1.204, 0, -1, 0},
+      {+1.041, -1.151, -0.204, 0, -1, 0},          {+1.041, -1.151, +0.796, -0.940, 0, +0.342},
+      {+1.041, -0.151, -2.204, -0.342, 0, -0.940}, {+1.041, -0.151, -1.204, 0, +1, 0},
+      {+1.041, -0.151, -0.204, 0, +1, 0},          {+1.041, -0.151, +0.796, -0.940, 0, +0.342},
+      {+2.041, -1.151, -1.204, +0.940, 0, -0.342}, {+2.041, -1.151, -0.204, +0.940, 0, -0.342},
+      {+2.041, -1.151, +0.796, 0, -1, 0},          {+2.041, -0.151, -1.204, +0.940, 0, -0.342},
+      {+2.041, -0.151, -0.204, +0.940, 0, -0.342}, {+2.041, -0.151, +0.796, 0, +1, 0}};
+  for (const auto& w : walls) {
+    add(s, w.x * kDp, w.y * kDp, w.z * kDp, kWall);
+    const std::size_t p = s.size() - 1;
+    s.f64(field::kNormal, 0)[p] = w.nx;
+    s.f64(field::kNormal, 1)[p] = w.ny;
+    s.f64(field::kNormal, 2)[p] = w.nz;
+  }
+  add(s, 0, 0, 0, kSand);
+  Solver solver(parameters("stop"), s);
+  EXPECT_NO_THROW(solver.step());
+  EXPECT_EQ(solver.guardWarnings().total(), 0);
+}
+
 TEST(Guards, WarnCountsAWallCrossingAndGoesOn) {
   ParticleSet s = floorScene();
   add(s, 3.5 * kDp, 3.5 * kDp, -2.0 * kDp, kSand);

@@ -52,11 +52,15 @@ bool Solver::densityPlausible(double ratio) const {
 //      whose normal opposes j's (n . n_j < -1/2): the far face of a wall thinner than the
 //      support, seen from the gap beside it, satisfies (a) while the near face shows i is
 //      outside (stake_rows_case2 at dp 10 mm tripped on it in the gap between two stakes);
-//  (b) the walls hold more than half of the kernel-weighted mass about i (its own included):
-//      sum_walls m_j W_ij > 1/2 sum_all m_j W_ij. A grain that falls past the rim of a floor
-//      is below the rim particles' plane and may be within dp/2 of one's normal line, but
-//      walls are on one side of it only (about a quarter of its neighbourhood); inside the
-//      layers they are all around.
+//  (b) the walls hold more than half of the kernel-weighted mass about i (its own included),
+//      and more than half of a full neighbourhood's: sum_walls m_j W_ij > 1/2 max(sum_all
+//      m_j W_ij, rho0). A grain that falls past the rim of a floor is below the rim
+//      particles' plane and may be within dp/2 of one's normal line, but walls are on one
+//      side of it only (about a quarter of its neighbourhood); inside the layers they are all
+//      around. The rho0 bound is for a lone grain (a splash ahead of the front) beside a
+//      wall: its own weight is then most of its sum, and a few wall particles at the edge of
+//      its support outweigh it. stake_rows_case2 at dp 10 mm stopped on one beside the corner
+//      of a stake, in front of it, with walls at 0.19 rho0 and 0.37 rho0 in all.
 // A grain that passes the first layer is caught behind it or behind the staggered second
 // layer once more than 0.9 dp past that layer's centres, and stays caught until it is a
 // support radius beyond the last layer. Walls thinner than 2 dp (below the resolution) or
@@ -74,6 +78,7 @@ std::vector<std::int64_t> Solver::wallCrossings(const Kernel& kernel) const {
   const double* nz = particles_.f64(field::kNormal, 2).data();
   const double* mass = particles_.f64(field::kMass).data();
   const double dp = params_.particle_spacing, half = 0.5 * dp, r2max = support_ * support_;
+  const double rho0 = params_.material.density;
   std::vector<std::uint8_t> crossed(static_cast<std::size_t>(n), 0);
   const auto na = static_cast<std::int64_t>(active_.size());
 #pragma omp parallel for schedule(static)
@@ -114,7 +119,7 @@ std::vector<std::int64_t> Solver::wallCrossings(const Kernel& kernel) const {
       all += w;
       if (kind_[j] != kSand) wall += w;
     });
-    if (wall > 0.5 * all) crossed[static_cast<std::size_t>(i)] = 1;
+    if (wall > 0.5 * std::max(all, rho0)) crossed[static_cast<std::size_t>(i)] = 1;
   }
   std::vector<std::int64_t> out;
   for (std::int64_t i = 0; i < n; ++i)
