@@ -62,6 +62,13 @@ void preflight(const scree::geometry::BuiltScene& scene, const scree::RunParamet
               p.kernel.c_str(), p.smoothing_ratio, p.kernelSupportRadius());
   std::printf("  bulk modulus K %.4g Pa (%s), shear modulus %.4g Pa, wave speed %.4g m/s\n",
               p.bulk_modulus, p.pressure_model.c_str(), p.material.shearModulus(), c);
+  // Once sand yields, only K resists its compression: sqrt(K / rho0) is the speed an impact
+  // must stay well below (pressure.model: mach sets it from the flow's top speed).
+  const double pressure_wave = std::sqrt(p.bulk_modulus / p.material.density);
+  std::printf("  pressure wave sqrt(K/rho0) %.3g m/s: density within about 1 %% for flows up to "
+              "%.2g m/s (Mach 0.1)%s\n",
+              pressure_wave, 0.1 * pressure_wave,
+              p.pressure_model == "mach" ? "" : "; faster flows: pressure.model mach, speed");
   std::printf("  time step about %.3g s (CFL %.2g): %.3g steps to t = %.3g s\n", dt, p.cfl, steps,
               p.end_time);
   const double cost = steps * static_cast<double>(total) / kEstimatedParticleStepsPerSecond;

@@ -110,6 +110,15 @@ scree_app_test(sphprep.zero_gravity_lithostatic CODE 2
                MATCH "key 'gravity': is zero, but pressure model 'lithostatic'" "model: elastic"
                COMMAND ${sphprep} ${case_file} ${coarse} "--set" "gravity=0 0 0"
                        -o ${work}/gravity)
+# pressure.model mach: K = rho0 (speed / 0.1)^2, so the pressure wave is 10 x the speed.
+scree_app_test(sphprep.pressure_mach CODE 0
+               STDOUT_MATCH "\\(mach\\)" "pressure wave sqrt\\(K/rho0\\) 35 m/s"
+               COMMAND ${sphprep} ${case_file} ${coarse} --set pressure.model=mach
+                       "--set" "pressure.speed=3.5 m/s" -o ${work}/mach)
+scree_app_test(sphprep.pressure_mach_needs_speed CODE 2
+               MATCH "key 'pressure\\.model': model 'mach' needs 'speed'"
+               COMMAND ${sphprep} ${case_file} ${coarse} --set pressure.model=mach
+                       -o ${work}/mach_nospeed)
 scree_app_test(sphprep.case_is_a_folder CODE 2
                MATCH "is a folder, not a case file"
                COMMAND ${sphprep} ${inputs} -o ${work}/folder)

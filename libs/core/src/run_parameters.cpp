@@ -38,7 +38,17 @@ RunParameters parseRunParameters(const ConfigNode& root) {
       mat.model);
 
   if (auto pr = root.optionalChild("pressure")) {
-    p.pressure_model = pr->choice("model", {"lithostatic", "elastic"}, p.pressure_model);
+    p.pressure_model = pr->choice("model", {"lithostatic", "elastic", "mach"}, p.pressure_model);
+    if (p.pressure_model == "mach") {
+      if (!pr->has("speed"))
+        pr->fail("model", "model 'mach' needs 'speed': the flow's expected top speed (e.g. "
+                          "'speed: 3.5 m/s'); K = rho0 (speed / mach)^2 with mach 0.1 unless "
+                          "given");
+      p.pressure_speed = pr->quantity("speed", dim::kSpeed, Bounds::positive());
+      p.pressure_mach = pr->number("mach", p.pressure_mach, Bounds::closed(0.01, 1.0));
+    }
+    // Read under every model (used by lithostatic only), so that --set pressure.model=mach
+    // works on a case that states a factor.
     p.pressure_factor = pr->number("factor", p.pressure_factor, Bounds::positive());
   }
   if (auto k = root.optionalChild("kernel")) {
@@ -96,6 +106,9 @@ RunParameters parseRunParameters(const ConfigNode& root) {
 void resolveBulkModulus(RunParameters& p) {
   if (p.pressure_model == "elastic") {
     p.bulk_modulus = p.material.youngs_modulus / (3.0 * (1.0 - 2.0 * p.material.poisson_ratio));
+  } else if (p.pressure_model == "mach") {
+    const double wave = p.pressure_speed / p.pressure_mach;
+    p.bulk_modulus = p.material.density * wave * wave;
   } else {
     const double g = std::sqrt(p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] +
                                p.gravity[2] * p.gravity[2]);
@@ -129,6 +142,8 @@ std::string toJson(const RunParameters& p) {
         {"model", m.model}}},
       {"pressure_model", p.pressure_model},
       {"pressure_factor", p.pressure_factor},
+      {"pressure_speed", p.pressure_speed},
+      {"pressure_mach", p.pressure_mach},
       {"max_height", p.max_height},
       {"bulk_modulus", p.bulk_modulus},
       {"viscosity_alpha", p.viscosity_alpha},
@@ -178,6 +193,8 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
     p.material.model = m.at("model");
     p.pressure_model = j.at("pressure_model");
     p.pressure_factor = j.at("pressure_factor");
+    p.pressure_speed = j.value("pressure_speed", 0.0);
+    p.pressure_mach = j.value("pressure_mach", 0.1);
     p.max_height = j.at("max_height");
     p.bulk_modulus = j.at("bulk_modulus");
     p.viscosity_alpha = j.at("viscosity_alpha");

@@ -37,9 +37,16 @@ struct RunParameters {
 
   MaterialParameters material;
   // Pressure P = K (rho/rho0 - 1). "lithostatic": K = factor * rho0 * |g| * max_height (the
-  // seed's choice, factor 50); "elastic": K = E / (3 (1 - 2 nu)) (Bui 2008).
+  // seed's choice, factor 50); "elastic": K = E / (3 (1 - 2 nu)) (Bui 2008); "mach": K =
+  // rho0 (speed / mach)^2, the weakly compressible rule (Monaghan 1994): the pressure wave
+  // outruns the flow's top speed `speed` tenfold at mach 0.1, so the density stays within
+  // about mach^2 = 1 % under impact. Once the sand yields its deviatoric stress is capped and
+  // K alone resists compression, so a flow that hits an obstacle needs it: 50 rho0 g H is a
+  // pressure wave of sqrt(50 g H), 5.8 m/s for the stake rows' 0.07 m fill, against 3.5 m/s.
   std::string pressure_model = "lithostatic";
   double pressure_factor = 50;
+  double pressure_speed = 0;    // "mach": the flow's expected top speed, m/s
+  double pressure_mach = 0.1;   // "mach": speed over the pressure wave speed sqrt(K / rho0)
   double max_height = 0;    // H_max of the fills, m (set by sphprep)
   double bulk_modulus = 0;  // K, Pa, resolved from the above by resolveBulkModulus()
 
