@@ -73,8 +73,22 @@ walls:
                                                    # 60 mm high; closed: layers inside
 
 # Sand runs off the open end of the chute (x = 0.60 m) and falls freely (in this frame, along
-# +x and -z). The box is large enough to hold it until the end time; the particle guard stops
-# the run if any leaves it: grow max x and lower min z for a longer run.
+# +x and -z). The box must hold it until the end time, or the particle guard stops the run:
+# with min z = -1.1 m (before 2026-12-14) the run at E 1.5 MPa stopped at t = 0.597 s on a
+# grain that had fallen 1.1 m below the chute. A grain leaving the end at 4 m/s at t = 0.3 s is
+# at x = 3.0 m, z = -0.8 m by 0.75 s; a slow one leaving at 0.15 s falls to z = -1.4 m.
 domain:
-  min: -0.05 -0.25 -1.1 m
-  max: 2.5 0.25 0.3 m
+  min: -0.05 -0.25 -2.0 m
+  max: 3.5 0.25 0.3 m
+
+# How sphpost measures this scene: the front along the chute from the hopper's back wall, the
+# cylinder as the obstacle, lengths also in D = 30 mm (speeds in sqrt(gD), times in sqrt(D/g)
+# = 0.0553 s), the obstacle metrics at the seed's snapshot t = 10.28 sqrt(D/g) = 0.569 s.
+post:
+  flow_direction: 1 0 0
+  slope_normal: 0 0 1
+  origin: 0 0 0 m
+  scaled_by: 0.03 m
+  height_grid: 4 mm
+  obstacles: cylinder
+  snapshot_time: 0.569 s
