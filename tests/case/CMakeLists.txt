@@ -8,6 +8,20 @@ add_test(NAME case.column_collapse_a0.9.coarse
                  ${CMAKE_CURRENT_BINARY_DIR}/column_collapse_a0.9 0.01 0.10)
 set_tests_properties(case.column_collapse_a0.9.coarse PROPERTIES LABELS case TIMEOUT 1200)
 
+# Stake rows case 2 whole at dp 10 mm (2 cm columns two particles wide), E lowered to 2.5 MPa
+# (Mach about 0.1), to t = 3.0 s (the lab front stopped at about 3.0 s). A regression of A1,
+# A2 and the efficiency against this build's own figure (the seed's is not in our sources):
+# 59.3 % measured at 3.0 s, one thread (docs/validation.md). With guards.action warn: at this
+# dp a few grains (about 8 of 1,384) sit in the stakes' corners, which the wall-crossing
+# guard flags; the count is in the run's log. About 3 min on 2 cores.
+add_test(NAME case.stake_rows_case2.coarse
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stake_rows.sh $<TARGET_FILE_DIR:sphrun>
+                 ${PROJECT_SOURCE_DIR}/cases/stake_rows_case2/case.yaml
+                 ${PROJECT_SOURCE_DIR}/cases/stake_rows_case2/regions.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/stake_rows_case2 59.3 5 3.0 0.3
+                 --set material.E=2.5MPa --set time.end=3.0s --set guards.action=warn)
+set_tests_properties(case.stake_rows_case2.coarse PROPERTIES LABELS case TIMEOUT 1800)
+
 # The seed's resolution, dp = 5 mm (about 22,600 sand particles): runout within 5 % of the law.
 # Label `validation`: long (tens of minutes on 2 cores), not part of scripts/test or CI;
 # run it with `ctest --test-dir build -L validation` or scripts/validate.

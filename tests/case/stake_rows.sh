@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# stake_rows.sh BIN_DIR CASE REGIONS WORK DP E EFFICIENCY EFFICIENCY_TOL STOP STOP_TOL
-# Runs a stake-rows case whole (sphprep -> sphrun -> sphpost with its regions) at spacing DP
-# (m) and Young's modulus E (Pa), and asserts:
+# stake_rows.sh BIN_DIR CASE REGIONS WORK EFFICIENCY EFFICIENCY_TOL STOP STOP_TOL [--set K=V]...
+# Runs a stake-rows case whole (sphprep with the --set overrides given -> sphrun -> sphpost
+# with its regions) and asserts:
 #  - the run ends without a guard stopping it and no sand leaves the domain (the total sand
 #    mass in the report is the case's 2.04 kg);
 #  - the front has settled (a moving front gives a bound, not a runout) by a time within
@@ -12,10 +12,11 @@
 #    regression bound (docs/validation.md, "Stake rows"), not a validation.
 # SPDX-License-Identifier: Apache-2.0
 set -euo pipefail
-bin=$1 case_file=$2 regions=$3 work=$4 dp=$5 E=$6 eff=$7 eff_tol=$8 stop=$9 stop_tol=${10}
+bin=$1 case_file=$2 regions=$3 work=$4 eff=$5 eff_tol=$6 stop=$7 stop_tol=$8
+shift 8
 rm -rf "$work"
 mkdir -p "$work"
-"$bin/sphprep" "$case_file" --set dp="$dp" --set material.E="$E" -o "$work" -q
+"$bin/sphprep" "$case_file" "$@" -o "$work" -q
 "$bin/sphrun" "$work/scene.h5" -o "$work/frames" -q
 "$bin/sphpost" "$work/frames" -o "$work/report" --post "$regions" --no-plots -q
 /usr/bin/python3 - "$work/report/report.json" "$eff" "$eff_tol" "$stop" "$stop_tol" <<'PY'
