@@ -92,8 +92,9 @@ std::pair<std::vector<io::FrameInfo>, std::vector<std::size_t>> decodeFrames(
 // One line with what the guards found where guards.action: warn let the run go on.
 std::string warningCounts(const solver::GuardWarnings& w) {
   return "guards (action: warn) so far: " + std::to_string(w.removed) +
-         " particles removed (left-domain), " + std::to_string(w.wall_crossings) +
-         " wall crossings, " + std::to_string(w.density) +
+         " particles removed (left-domain), " + std::to_string(w.wall_crossing_grains) +
+         " grains found behind a wall (" + std::to_string(w.wall_crossings) +
+         " detections, one per grain per check), " + std::to_string(w.density) +
          " particle-steps outside the density band";
 }
 

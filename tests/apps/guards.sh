@@ -41,7 +41,7 @@ case $mode in
     run grain_in_floor --set guards.action=warn
     expect_status 0
     expect_err "guard wall-crossing at step 1, .*\\(guards\\.action: warn, so the run goes on\\)"
-    expect_err "done with warnings: .* [1-9][0-9]* wall crossings"
+    expect_err "done with warnings: .* [1-9][0-9]* grains found behind a wall \\([1-9][0-9]* detections"
     ;;
   left_domain)
     run small_floor

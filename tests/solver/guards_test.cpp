@@ -178,6 +178,11 @@ TEST(Guards, WarnCountsAWallCrossingAndGoesOn) {
   Solver solver(parameters("warn"), s);
   EXPECT_NO_THROW(solver.step());
   EXPECT_EQ(solver.guardWarnings().wall_crossings, 1);
+  EXPECT_EQ(solver.guardWarnings().wall_crossing_grains, 1);
+  // Found again at later checks while it stays in the wall: one grain all the same.
+  for (int k = 0; k < 30; ++k) EXPECT_NO_THROW(solver.step());
+  EXPECT_GE(solver.guardWarnings().wall_crossings, 1);
+  EXPECT_EQ(solver.guardWarnings().wall_crossing_grains, 1);
   EXPECT_EQ(solver.guardWarnings().removed, 0);
 }
 

@@ -15,6 +15,8 @@
 #include "scree/solver/kernels.h"
 #include "scree/solver/solver.h"
 
+#include <algorithm>
+
 namespace scree::solver {
 namespace {
 
@@ -215,6 +217,12 @@ void Solver::checkGuards() {
                              "hits it too fast for dp (lower time.cfl or dp)");
       if (!warn) throw e;
       warnings_.wall_crossings += static_cast<long>(crossings.size());
+      // A grain stuck in a wall is found at every check: count it once as well.
+      for (const std::int64_t c : crossings) {
+        const auto at_id = std::lower_bound(crossed_ids_.begin(), crossed_ids_.end(), ids[c]);
+        if (at_id == crossed_ids_.end() || *at_id != ids[c]) crossed_ids_.insert(at_id, ids[c]);
+      }
+      warnings_.wall_crossing_grains = static_cast<long>(crossed_ids_.size());
       warnOnce(GuardKind::kWallCrossing, static_cast<long>(crossings.size()), e);
     }
   }

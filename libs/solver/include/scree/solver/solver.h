@@ -135,6 +135,7 @@ class Solver {
   bool lists_current_ = false;  // grid and neighbour lists match the particles' order
   double drift_ = 0;  // the sum over steps since the lists were built of the largest travel, m
   GuardWarnings warnings_;
+  std::vector<std::int32_t> crossed_ids_;  // sorted ids of the grains counted in wall_crossing_grains
   std::array<long, 5> warnings_printed_{};  // per GuardKind, from kNotFinite
 };
 
