@@ -290,6 +290,9 @@ json runOne(const Options& opt, long target, int threads) {
   ph["guards"] = p1.guards - p0.guards;
   ph["other"] = wall - (p1.total() - p0.total());
   r["phase_seconds"] = ph;
+  // Sorts and list rebuilds inside the timed window: with Verlet lists a short window may
+  // hold none, and then its figure leaves their cost out (docs/performance.md).
+  r["list_rebuilds"] = p1.sorts - p0.sorts;
   return r;
 }
 
@@ -309,6 +312,9 @@ void printRun(const json& r) {
       r["sim_time_at_timing_start_s"].get<double>(), r["sim_time_at_end_s"].get<double>(),
       r["max_speed_at_timing_start_m_per_s"].get<double>());
   std::printf("wall time               %.3f s\n", wall);
+  std::printf("list rebuilds           %ld in the timed steps%s\n", r["list_rebuilds"].get<long>(),
+              r["list_rebuilds"].get<long>() == 0 ? " (none: their cost is not in the figures)"
+                                                  : "");
   std::printf("particle_steps_per_s    %.4g\n", r["particle_steps_per_s"].get<double>());
   std::printf("cost per particle-step  %.4g us (%.4g core-us)\n",
               1e6 * r["seconds_per_particle_step"].get<double>(),

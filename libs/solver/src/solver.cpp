@@ -117,6 +117,7 @@ void Solver::sortParticles() {
     std::copy(z.begin(), z.end(), hz_.begin());
   }
   check_all_ = true;
+  ++phases_.sorts;
   drift_ = 0;
   // Sand always; walls only where sand may reach them (their density sums read sand). With
   // integrated density a wall's list holds sand only: the continuity sum is all a wall

@@ -22,6 +22,7 @@ namespace scree::solver {
 
 struct PhaseSeconds {
   double sort = 0, forces = 0, integrate = 0, guards = 0;
+  long sorts = 0;  // how many times the particles were sorted and the lists rebuilt
   double total() const { return sort + forces + integrate + guards; }
 };
 
