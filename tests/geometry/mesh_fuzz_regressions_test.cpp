@@ -111,6 +111,20 @@ TEST(MeshFuzzRegressions, PlyWithDamagedFaceCountDoesNotAbort) {
   std::filesystem::remove(path);
 }
 
+// A PLY whose face list the ascii reader turned into four faces of no index (a second header
+// in the body; fuzzing, tests/fuzz/corpus/mesh_reader/regress_ply_empty_faces_assert):
+// assimp's triangulation asserted and aborted. Now an error naming the file and the face.
+TEST(MeshFuzzRegressions, PlyWithEmptyFacesIsAnError) {
+  const std::string bytes =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1  1\n3 0 1 t face 4\nproperty li\x01" +
+      std::string(1, '\0') + "U|\nc\xc3\x80 int vertex_indices\nend_header\n0 0 0\n1 0 0\n";
+  const std::string what = readError("empty_faces.ply", bytes);
+  EXPECT_THAT(what, HasSubstr("empty_faces.ply"));
+  EXPECT_THAT(what, HasSubstr("lists no vertices"));
+}
+
 // The same checks let well-formed files through.
 TEST(MeshFuzzRegressions, AnnouncedCountsThatFitAreRead) {
   const std::string path = writeTemp("tet.off",

@@ -90,6 +90,12 @@ TriangleMesh readMeshFile(const std::string& path) {
     unsigned types = 0;
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const unsigned n = mesh.mFaces[f].mNumIndices;
+      // A face with no index is no primitive type at all, and assimp's triangulation asserts
+      // on a mesh of such faces (a damaged PLY face list; fuzzing found it).
+      if (n == 0)
+        throw Error(path + ": face " + std::to_string(f + 1) + " of mesh " +
+                    std::to_string(m + 1) +
+                    " lists no vertices: the file is damaged; re-export it");
       if (n == 1) types |= aiPrimitiveType_POINT;
       if (n == 2) types |= aiPrimitiveType_LINE;
       if (n == 3) types |= aiPrimitiveType_TRIANGLE;
