@@ -12,7 +12,7 @@ set_tests_properties(case.column_collapse_a0.9.coarse PROPERTIES LABELS case TIM
 # (Mach about 0.1), to t = 3.0 s (the lab front stopped at about 3.0 s). A regression of A1,
 # A2 and the efficiency against this build's own figure (the seed's is not in our sources):
 # 59.3 % measured at 3.0 s, one thread (docs/validation.md). With guards.action warn: at this
-# dp a few grains (about 8 of 1,384) sit in the stakes' corners, which the wall-crossing
+# dp a few grains (about 7 of 1,384 at a time) sit in the stakes' corners, which the wall-crossing
 # guard flags; the count is in the run's log. 442 s on 2 cores (fresh clone, 2026-12-14), where
 # it gave 59.32 %, the same figure as the 1-thread run.
 add_test(NAME case.stake_rows_case2.coarse
