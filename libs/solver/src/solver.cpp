@@ -103,12 +103,17 @@ void Solver::sortParticles() {
   std::copy(k.begin(), k.end(), kind_.begin());
   // Wall particles with no sand within a cell take no part in the step: nothing reads them.
   grid_.markCellsNear([&](std::uint32_t j) { return kind_[j] == kSand; }, cells_near_sand_);
+  // Sand always; walls only where sand may reach them: the step's particles, and the ones
+  // given neighbour lists.
+  const auto near_sand = [&](std::uint32_t p) {
+    return kind_[p] == kSand || cells_near_sand_[grid_.cellOf(p)] != 0;
+  };
   active_.clear();
   for (std::uint32_t i = 0; i < kind_.size(); ++i)
-    if (kind_[i] == kSand || cells_near_sand_[grid_.cellOf(i)]) active_.push_back(i);
-  // Walls never move, so a wall's half-step position is its position. The predictor writes it
-  // for active walls only, and a summed density of an active wall reads walls beyond the
-  // active cells: they get it here, once per sort.
+    if (near_sand(i)) active_.push_back(i);
+  // Walls never move, so a wall's half-step position is its position, set here once per sort
+  // for every wall (a summed density of an active wall reads walls beyond the active cells);
+  // the predictor writes the sand's.
   {
     const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
                z = particles_.f64(field::kPosition, 2);
@@ -119,16 +124,15 @@ void Solver::sortParticles() {
   check_all_ = true;
   ++phases_.sorts;
   drift_ = 0;
-  // Sand always; walls only where sand may reach them (their density sums read sand). With
-  // integrated density a wall's list holds sand only: the continuity sum is all a wall
-  // computes, and it reads sand (walls do not move relative to each other).
-  neighbours_.build(
-      grid_, particles_.f64(field::kPosition, 0).data(), particles_.f64(field::kPosition, 1).data(),
-      particles_.f64(field::kPosition, 2).data(), cell_size_,
-      [&](std::uint32_t p) { return kind_[p] == kSand || cells_near_sand_[grid_.cellOf(p)] != 0; },
-      [&](std::uint32_t listed, std::uint32_t j) {
-        return summation_ || kind_[listed] == kSand || kind_[j] == kSand;
-      });
+  // Walls near sand have lists (their density sums read sand). With integrated density a
+  // wall's list holds sand only: the continuity sum is all a wall computes, and it reads sand
+  // (walls do not move relative to each other).
+  neighbours_.build(grid_, particles_.f64(field::kPosition, 0).data(),
+                    particles_.f64(field::kPosition, 1).data(),
+                    particles_.f64(field::kPosition, 2).data(), cell_size_, near_sand,
+                    [&](std::uint32_t listed, std::uint32_t j) {
+                      return summation_ || kind_[listed] == kSand || kind_[j] == kSand;
+                    });
   lists_current_ = true;
 }
 
@@ -400,10 +404,7 @@ void Solver::step() {
       for (int c = 0; c < 6; ++c) dev[c] = cur.s[c][i] + hdt * deriv_.ds[c][i];
       half.rho[i] = applyReturnMap(half.rho[i], dev);
       for (int c = 0; c < 6; ++c) half.s[c][i] = dev[c];
-    } else {
-      half.x[i] = cur.x[i];
-      half.y[i] = cur.y[i];
-      half.z[i] = cur.z[i];
+    } else {  // positions: set at the sort (sortParticles)
       half.vx[i] = half.vy[i] = half.vz[i] = 0.0;
       for (int c = 0; c < 6; ++c) half.s[c][i] = 0.0;
     }
