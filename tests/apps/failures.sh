@@ -114,7 +114,14 @@ case $mode in
     "$bin/sphrun" "$work/long/scene.h5" -o "$out" --threads 1 -q >"$work/out" 2>"$work/err" &
     pid=$!
     wait_for "$out/frame_00002.h5" $pid || fail "the run ended before its third frame"
-    rm -rf "$out"
+    # rm -rf empties the folder, then removes it; a frame written in between makes the
+    # rmdir fail ("Directory not empty") and the run rightly goes on. Remove until gone.
+    for _ in $(seq 1 100); do
+      rm -rf "$out" 2>/dev/null
+      [[ -e $out ]] || break
+      sleep 0.01
+    done
+    [[ ! -e $out ]] || fail "the output folder could not be removed while sphrun wrote to it"
     wait_or_fail $pid 120
     echo "folder removed mid-run -> exit $status: $(head -c 600 "$work/err")"
     expect_status 3
