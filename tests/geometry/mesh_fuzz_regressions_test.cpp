@@ -62,6 +62,14 @@ TEST(MeshFuzzRegressions, HugeAnnouncedCountsAreRefusedBeforeReading) {
   // A count followed by junk: assimp reads its leading digits.
   EXPECT_THAT(readError("junk_count.off", "OFF\n1037037027 1\xff\xff 0\n0 0 0\n"),
               HasSubstr("the vertex and face counts as whole numbers"));
+  // Read as assimp reads it: "OFF" needs no space before the counts, and an .off file may
+  // have no keyword at all (CI's fuzz step found the first: assimp asked for 24 GB).
+  EXPECT_THAT(readError("glued.off", "OFF000000000001976339691\n  70 0\n"),
+              HasSubstr("glued.off: its header announces 1976339691 vertices"));
+  EXPECT_THAT(readError("no_keyword.off", "# counts only\n1976339691 70 0\n"),
+              HasSubstr("no_keyword.off: its header announces 1976339691 vertices"));
+  EXPECT_THAT(readError("prefixed.off", "STCNOFF 1976339691 70 0\n"),
+              HasSubstr("announces 1976339691 vertices"));
   const std::string ply_head =
       "ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
       "property float y\nproperty float z\nelement face 2000000000\n"

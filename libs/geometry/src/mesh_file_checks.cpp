@@ -2,9 +2,11 @@
 #include "mesh_file_checks.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "scree/core/error.h"
@@ -144,28 +146,51 @@ void checkPly(const std::string& path, const std::string& head, std::uintmax_t s
   }
 }
 
-// OFF: a keyword ending in "OFF" (OFF, COFF, NOFF, STOFF ...), then the vertex, face and
-// edge counts, then vertices of at least three numbers ("0 0 0\n", 6 bytes) and faces of at
-// least one ("0\n", 2 bytes). Lines starting with '#' are comments.
+// OFF, read the way assimp's OFF importer reads its header: spaces, line ends and '#' comment
+// lines skipped; the optional prefixes ST, C, N, 4 and n in that order; then "OFF", which
+// may be missing (the format allows it) and need not be followed by a space (assimp reads
+// "OFF12 ..." as 12 vertices); with n, the dimension; then the vertex and face counts. The
+// file then holds vertices of at least three numbers ("0 0 0\n", 6 bytes) and faces of at
+// least one ("0\n", 2 bytes).
 void checkOff(const std::string& path, const std::string& head, std::uintmax_t size) {
-  std::istringstream lines(head);
-  std::vector<std::string> tokens;
-  std::string line;
-  while (tokens.size() < 3 && std::getline(lines, line)) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream words(line);
-    for (std::string word; tokens.size() < 3 && words >> word;) tokens.push_back(word);
-  }
+  std::size_t at = 0;
+  const auto space = [&](std::size_t k) {
+    return k < head.size() && std::isspace(static_cast<unsigned char>(head[k])) != 0;
+  };
+  const auto skip = [&] {
+    for (;;) {
+      while (space(at)) ++at;
+      if (at >= head.size() || head[at] != '#') return;
+      at = std::min(head.find('\n', at), head.size());
+    }
+  };
+  const auto prefix = [&](std::string_view word) {
+    if (head.compare(at, word.size(), word) != 0) return false;
+    at += word.size();
+    return true;
+  };
+  const auto token = [&] {
+    skip();
+    const std::size_t first = at;
+    while (at < head.size() && !space(at)) ++at;
+    return head.substr(first, at - first);
+  };
+  skip();
+  prefix("ST");
+  prefix("C");
+  prefix("N");
+  prefix("4");
+  const bool dimension = prefix("n");
+  prefix("OFF");
+  if (dimension) token();
+  const std::string vertex_token = token(), face_token = token();
   // Strictly whole numbers: assimp reads the digits a count starts with and ignores the rest.
   std::uint64_t vertices = 0, faces = 0;
-  if (tokens.size() < 3 || !parseCount(tokens[1], vertices) || !parseCount(tokens[2], faces))
+  if (!parseCount(vertex_token, vertices) || !parseCount(face_token, faces))
     throw Error(path +
                 ": an OFF file's header is its keyword, then the vertex and face counts "
                 "as whole numbers, but this one reads '" +
-                (tokens.size() > 1 ? tokens[1] : std::string()) + " " +
-                (tokens.size() > 2 ? tokens[2] : std::string()) +
-                "': the file is damaged; re-export it");
+                vertex_token + " " + face_token + "': the file is damaged; re-export it");
   const long double needed =
       6.0L * static_cast<long double>(vertices) + 2.0L * static_cast<long double>(faces);
   if (6.0L * static_cast<long double>(vertices) > static_cast<long double>(size))
@@ -195,7 +220,7 @@ void checkDeclaredCounts(const std::string& path, const std::string& extension,
   const std::string head = readHead(path, kHeaderBytes);
   if (head.compare(0, 3, "ply") == 0)
     checkPly(path, head, size);
-  else if (startsOffKeyword(head))
+  else if (extension == ".off" || startsOffKeyword(head))  // .off: assimp's OFF importer
     checkOff(path, head, size);
 }
 
