@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // ParticleSet::keep, by which the solver removes sand that left the domain (guards.action:
-// warn): every field and component keeps the listed particles in the listed order.
+// warn): every field and component keeps the listed particles in the listed order; and
+// ParticleSet::permute, the solver's sort, which reorders in place cycle by cycle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <numeric>
+#include <random>
 #include <vector>
 
 #include "scree/core/error.h"
@@ -35,6 +39,38 @@ TEST(ParticleSet, KeepDropsTheUnlistedParticlesFromEveryField) {
   }
   const std::vector<std::uint32_t> bad{0, 7};
   EXPECT_THROW(s.keep(bad), Error);
+}
+
+// In-place permutation against the plain gather new[i] = old[order[i]], on a permutation with
+// fixed points, short and long cycles; then orders that are not permutations are refused.
+TEST(ParticleSet, PermuteMovesEveryFieldAsAGatherWould) {
+  const std::size_t n = 1000;
+  ParticleSet s;
+  addStandardFields(s);
+  s.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) s.f64(field::kVelocity, c)[i] = 0.5 * c + static_cast<double>(i);
+    s.i32(field::kId)[i] = static_cast<std::int32_t>(i);
+  }
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::mt19937 g(3);
+  std::shuffle(order.begin() + 500, order.end(), g);  // one part shuffled: long cycles
+  for (std::size_t i = 0; i + 1 < 200; i += 4) std::swap(order[i], order[i + 1]);  // 2-cycles
+  s.permute(order);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(s.i32(field::kId)[i], static_cast<std::int32_t>(order[i]));
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(s.f64(field::kVelocity, c)[i], 0.5 * c + order[i]);
+  }
+  std::vector<std::uint32_t> twice(order);
+  twice[1] = twice[0];
+  EXPECT_THROW(s.permute(twice), Error);
+  std::vector<std::uint32_t> outside(order);
+  outside[0] = static_cast<std::uint32_t>(n);
+  EXPECT_THROW(s.permute(outside), Error);
+  EXPECT_THROW(s.permute(std::vector<std::uint32_t>(n - 1, 0)), Error);
+  for (std::size_t i = 0; i < n; ++i)  // a refused order leaves the set as it was
+    EXPECT_EQ(s.i32(field::kId)[i], static_cast<std::int32_t>(order[i]));
 }
 
 }  // namespace

@@ -70,9 +70,39 @@ std::span<const std::int32_t> ParticleSet::i32(std::string_view name, int compon
   return componentOf(i32_[k], specs_[k], component, specs_[k].type == FieldType::Int32);
 }
 
+// Cycle by cycle: new[j] = old[order[j]] along each cycle of the permutation, one saved value
+// per cycle. The solver sorts every few steps and particles change cells rarely in between, so
+// most particles are fixed points and the cycles are short and local.
 void ParticleSet::permute(std::span<const std::uint32_t> order) {
-  if (order.size() != size_) throw Error("permutation size does not match the particle count");
-  keep(order);
+  const std::size_t n = size_;
+  if (order.size() != n) throw Error("permutation size does not match the particle count");
+  moved_.assign((n + 63) / 64, 0);
+  const auto bit = [&](std::size_t k) { return (moved_[k / 64] >> (k % 64)) & 1u; };
+  const auto mark = [&](std::size_t k) { moved_[k / 64] |= std::uint64_t{1} << (k % 64); };
+  for (const std::uint32_t k : order) {
+    if (k >= n || bit(k)) throw Error("particle reordering is not a permutation");
+    mark(k);
+  }
+  const auto apply = [&](auto& column) {
+    std::fill(moved_.begin(), moved_.end(), 0);
+    for (std::size_t start = 0; start < n; ++start) {
+      if (order[start] == start || bit(start)) continue;
+      const auto saved = column[start];
+      std::size_t j = start;
+      for (;;) {
+        mark(j);
+        const std::size_t from = order[j];
+        if (from == start) break;
+        column[j] = column[from];
+        j = from;
+      }
+      column[j] = saved;
+    }
+  };
+  for (auto& f : f64_)
+    for (auto& c : f) apply(c);
+  for (auto& f : i32_)
+    for (auto& c : f) apply(c);
 }
 
 void ParticleSet::keep(std::span<const std::uint32_t> kept) {

@@ -39,7 +39,8 @@ class ParticleSet {
   std::span<std::int32_t> i32(std::string_view name, int component = 0);
   std::span<const std::int32_t> i32(std::string_view name, int component = 0) const;
 
-  // Reorders every field: new particle i is old particle order[i].
+  // Reorders every field: new particle i is old particle order[i]. In place (no copy of a
+  // field: a bit per particle of scratch), throws unless order is a permutation.
   void permute(std::span<const std::uint32_t> order);
   // Keeps only the particles listed (new particle i is old particle kept[i]): how the solver
   // removes a particle that left the domain when the user chose guards.action: warn.
@@ -53,6 +54,7 @@ class ParticleSet {
   std::vector<std::vector<std::vector<double>>> f64_;        // [field][component][particle]
   std::vector<std::vector<std::vector<std::int32_t>>> i32_;  // same, for integer fields
   std::size_t size_ = 0;
+  std::vector<std::uint64_t> moved_;  // permute's scratch: one bit per particle
 };
 
 // The names of the fields every scene has, declared once.
