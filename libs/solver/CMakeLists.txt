@@ -2,8 +2,10 @@ add_library(scree_solver
   src/cell_grid.cpp
   src/guards.cpp
   src/materials.cpp
+  src/neighbour_list.cpp
   src/solver.cpp
   src/solver_guards.cpp
+  src/solver_passes.cpp
 )
 add_library(scree::solver ALIAS scree_solver)
 target_include_directories(scree_solver PUBLIC include)

@@ -35,9 +35,17 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y,
                   " m, too many cells of " + std::to_string(cell_size) + " m");
     dims[a] = static_cast<std::uint32_t>(cells);
   }
-  nx_ = dims[0];
-  ny_ = dims[1];
-  nz_ = dims[2];
+  // Index axes: the axis with the most cells varies slowest, the one with the fewest fastest.
+  // A pair then spans at most one layer of cells across the slowest axis in index order, and
+  // those layers are as thin as the scene allows: the symmetric pair passes cut the particles
+  // into chunks no thinner than that reach (NeighbourList::colour), so thinner layers give
+  // more chunks to share between threads. (Ties keep x before y before z.)
+  axis_[0] = 0, axis_[1] = 1, axis_[2] = 2;  // not the last build's order: bits must not
+                                             // depend on history (a resumed run)
+  std::stable_sort(axis_, axis_ + 3, [&](int a, int b) { return dims[a] < dims[b]; });
+  nx_ = dims[axis_[0]];
+  ny_ = dims[axis_[1]];
+  nz_ = dims[axis_[2]];
   const double total = static_cast<double>(nx_) * ny_ * nz_;
   if (total > 4e8)
     throw Error("neighbour grid of " + std::to_string(total) +
@@ -46,12 +54,15 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y,
 
   cell_of_.resize(n);
   const double inv = 1.0 / cell_size;
+  const double* coords[3] = {x.data(), y.data(), z.data()};
+  const double *u = coords[axis_[0]], *v = coords[axis_[1]], *w = coords[axis_[2]];
   for (std::size_t i = 0; i < n; ++i) {
-    auto idx = [&](double v, int a, std::uint32_t d) {
-      auto c = static_cast<std::uint32_t>((v - origin_[a]) * inv);
-      return c < d ? c : d - 1;
+    auto idx = [&](double c, int a, std::uint32_t d) {
+      auto k = static_cast<std::uint32_t>((c - origin_[a]) * inv);
+      return k < d ? k : d - 1;
     };
-    cell_of_[i] = idx(x[i], 0, nx_) + nx_ * (idx(y[i], 1, ny_) + ny_ * idx(z[i], 2, nz_));
+    cell_of_[i] = idx(u[i], axis_[0], nx_) +
+                  nx_ * (idx(v[i], axis_[1], ny_) + ny_ * idx(w[i], axis_[2], nz_));
   }
   // Counting sort: stable, O(N + cells).
   cell_start_.assign(ncell + 1, 0);

@@ -17,7 +17,6 @@ void NeighbourList::build(const CellGrid& grid, const double* x, const double* y
   const int threads = std::min(omp_get_max_threads(), 255);
   per_thread_.resize(static_cast<std::size_t>(threads));
   begin_.resize(static_cast<std::size_t>(n));
-  count_.resize(static_cast<std::size_t>(n));
   owner_.resize(static_cast<std::size_t>(n));
 #pragma omp parallel num_threads(threads)
   {
@@ -39,12 +38,11 @@ void NeighbourList::build(const CellGrid& grid, const double* x, const double* y
         });
       }
       begin_[kk] = first;
-      count_[kk] = static_cast<std::uint32_t>(mine.size()) - first;
       owner_[kk] = t;
     }
-    // A buffer that grew by doubling, or whose block shrank, keeps a quarter or more unused:
+    // A buffer that grew by doubling, or whose block shrank, keeps an eighth or more unused:
     // copy it into one of the right size (rare: the first build, or a big change).
-    if (mine.capacity() > mine.size() + mine.size() / 4 + 1024) {
+    if (mine.capacity() > mine.size() + mine.size() / 8 + 1024) {
       std::vector<std::uint32_t> fitted;
       fitted.reserve(mine.size() + mine.size() / 16);
       fitted.assign(mine.begin(), mine.end());

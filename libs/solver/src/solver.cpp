@@ -61,6 +61,8 @@ void Solver::resizeScratch() {
   for (auto& v : hs_) v.resize(n);
   for (auto* v : {&deriv_.ax, &deriv_.ay, &deriv_.az, &deriv_.drho}) v->resize(n);
   for (auto& v : deriv_.ds) v.resize(n);
+  for (auto& v : deriv_.grad_v_tail) v.resize(n);
+  if (summation_) wall_density_.resize(n);
   if (coulomb_)
     for (auto* v : {&deriv_.push, &deriv_.nx, &deriv_.ny, &deriv_.nz}) v->resize(n);
   for (auto& v : stress_over_rho2_) v.resize(n);
@@ -72,10 +74,11 @@ std::size_t Solver::bytesPerParticle() const {
   for (const auto& f : particles_.fields())
     fields += static_cast<std::size_t>(f.components) * (f.type == FieldType::Float64 ? 8 : 4);
   const std::size_t scratch =
-      (7 + 6) * 8 + (coulomb_ ? 14 : 10) * 8 + 6 * 8 + 4 /*kind*/ + 4 /*order*/;
-  const std::size_t permute_buffer = 8;
+      (7 + 6) * 8 + (coulomb_ ? 17 : 13) * 8 + 6 * 8 + 1 /*kind*/ + 4 /*active*/;
   const std::size_t n = std::max<std::size_t>(particles_.size(), 1);
-  return fields + scratch + permute_buffer + grid_.bytesPerParticle() + neighbours_.bytes() / n;
+  const std::size_t permute_bits = (n + 63) / 64 * 8;  // ParticleSet::permute's scratch
+  return fields + scratch + grid_.bytesPerParticle() +
+         (neighbours_.bytes() + permute_bits + n / 2) / n;
 }
 
 Solver::State Solver::currentState() {
@@ -100,7 +103,8 @@ void Solver::sortParticles() {
               particles_.f64(field::kPosition, 2), cell_size_);
   particles_.permute(grid_.sortedOrder());
   auto k = particles_.i32(field::kKind);
-  std::copy(k.begin(), k.end(), kind_.begin());
+  std::transform(k.begin(), k.end(), kind_.begin(),
+                 [](std::int32_t kind) { return static_cast<std::uint8_t>(kind); });
   // Wall particles with no sand within a cell take no part in the step: nothing reads them.
   grid_.markCellsNear([&](std::uint32_t j) { return kind_[j] == kSand; }, cells_near_sand_);
   // Sand always; walls only where sand may reach them: the step's particles, and the ones
@@ -124,15 +128,20 @@ void Solver::sortParticles() {
   check_all_ = true;
   ++phases_.sorts;
   drift_ = 0;
-  // Walls near sand have lists (their density sums read sand). With integrated density a
-  // wall's list holds sand only: the continuity sum is all a wall computes, and it reads sand
-  // (walls do not move relative to each other).
-  neighbours_.build(grid_, particles_.f64(field::kPosition, 0).data(),
-                    particles_.f64(field::kPosition, 1).data(),
-                    particles_.f64(field::kPosition, 2).data(), cell_size_, near_sand,
-                    [&](std::uint32_t listed, std::uint32_t j) {
-                      return summation_ || kind_[listed] == kSand || kind_[j] == kSand;
-                    });
+  // Half lists: each pair is listed once, by its owner (solver_passes.cpp evaluates it once
+  // for both). Sand owns its pairs with walls, and with sand of a higher index; walls list
+  // nothing. What a wall sums from other walls never changes (walls do not move): with summed
+  // density it is summed here, once per sort (sumWallDensities), and the passes add the sand's
+  // share; with integrated density a wall's continuity term comes from the sand's pairs.
+  neighbours_.build(
+      grid_, particles_.f64(field::kPosition, 0).data(), particles_.f64(field::kPosition, 1).data(),
+      particles_.f64(field::kPosition, 2).data(), cell_size_,
+      [&](std::uint32_t p) { return kind_[p] == kSand; },
+      [&](std::uint32_t owner, std::uint32_t j) {
+        return j != owner && (kind_[j] != kSand || j > owner);
+      });
+  neighbours_.colour(active_);
+  if (summation_) sumWallDensities();
   lists_current_ = true;
 }
 
@@ -163,163 +172,6 @@ void Solver::prepareStress(const State& s) {
       stress_over_rho2_[3][i] = stress_over_rho2_[4][i] = stress_over_rho2_[5][i] = 0.0;
     }
   }
-}
-
-// Summation density (Monaghan 1992 eq. 2.7): rho_i = sum_j m_j W_ij, the particle itself
-// included. Over sand and walls alike, so a wall holds its sand up by the packing alone.
-// At a free surface the sum falls short of rho0; the pressure there is cut to the cone's apex
-// (zero for cohesionless sand), which is the free-surface condition such a soil needs.
-template <class Kernel>
-void Solver::sumDensity(const Kernel& kernel, const State& s) {
-  const auto na = static_cast<std::int64_t>(active_.size());
-  const double* mass = particles_.f64(field::kMass).data();
-  const double r2max = support_ * support_;
-#pragma omp parallel for schedule(static)
-  for (std::int64_t a = 0; a < na; ++a) {
-    const std::int64_t i = active_[static_cast<std::size_t>(a)];
-    const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
-    double rho = 0;
-    forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
-      const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 < r2max) rho += mass[j] * kernel.value(std::sqrt(r2));
-    });
-    s.rho[i] = rho;
-  }
-}
-
-template <class Kernel>
-void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
-  if (summation_) sumDensity(kernel, s);
-  prepareStress(s);
-  const auto na = static_cast<std::int64_t>(active_.size());
-  const double* mass = particles_.f64(field::kMass).data();
-  const double r2max = support_ * support_;
-  const ArtificialViscosity viscosity{params_.viscosity_alpha, params_.viscosity_beta,
-                                      params_.viscosity_epsilon, h_, sound_speed_};
-  const double gx0 = params_.gravity[0], gy0 = params_.gravity[1], gz0 = params_.gravity[2];
-  const auto& A = stress_over_rho2_;
-  const bool no_slip = params_.boundary_model == "no_slip";
-  const double* wall_nx = particles_.f64(field::kNormal, 0).data();
-  const double* wall_ny = particles_.f64(field::kNormal, 1).data();
-  const double* wall_nz = particles_.f64(field::kNormal, 2).data();
-  std::uint64_t pairs = 0;
-#pragma omp parallel for schedule(static) reduction(+ : pairs)
-  for (std::int64_t a = 0; a < na; ++a) {
-    const std::int64_t i = active_[static_cast<std::size_t>(a)];
-    const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
-    const double vxi = s.vx[i], vyi = s.vy[i], vzi = s.vz[i];
-    const double rhoi = s.rho[i];
-    PairSums sum;
-    PairSums wall;                     // coulomb: the walls' share of the momentum sum, kept apart
-    double wnx = 0, wny = 0, wnz = 0;  // coulomb: kernel-weighted sum of the wall normals
-    std::uint64_t count = 0;
-    if (kind_[i] == kSand) {
-      const double Ai[6] = {A[0][i], A[1][i], A[2][i], A[3][i], A[4][i], A[5][i]};
-      // What a no-slip wall adds for this particle: its deviatoric stress, mirrored.
-      const double inv_rho2 = no_slip ? 1.0 / (rhoi * rhoi) : 0.0;
-      const double Si[6] = {s.s[0][i] * inv_rho2, s.s[1][i] * inv_rho2, s.s[2][i] * inv_rho2,
-                            s.s[3][i] * inv_rho2, s.s[4][i] * inv_rho2, s.s[5][i] * inv_rho2};
-      // A plain loop, not forEachNeighbour: GCC does not inline that lambda inside the
-      // OpenMP region (perf showed the call per pair).
-      for (const std::uint32_t j : neighbours_.of(static_cast<std::uint32_t>(i))) {
-        const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= r2max || static_cast<std::int64_t>(j) == i) continue;
-        ++count;
-        const double F = kernel.gradFactor(std::sqrt(r2));
-        const double gx = F * dx, gy = F * dy, gz = F * dz;
-        const double dvx = vxi - s.vx[j], dvy = vyi - s.vy[j], dvz = vzi - s.vz[j];
-        const double mj = mass[j], rhoj = s.rho[j];
-        sum.continuity(mj, dvx, dvy, dvz, gx, gy, gz);
-        const double pi = viscosity(dvx * dx + dvy * dy + dvz * dz, r2, rhoi, rhoj);
-        double Aij[6] = {Ai[0] + A[0][j], Ai[1] + A[1][j], Ai[2] + A[2][j],
-                         Ai[3] + A[3][j], Ai[4] + A[4][j], Ai[5] + A[5][j]};
-        if (kind_[j] == kSand) {
-          sum.velocityGradient(mj / rhoj, dvx, dvy, dvz, gx, gy, gz);
-        } else if (no_slip) {
-          // v_wall = -v_i mirrored across the wall, so v_ij = 2 v_i (wall at rest).
-          sum.velocityGradient(mj / rhoj, 2.0 * dvx, 2.0 * dvy, 2.0 * dvz, gx, gy, gz);
-          for (int c = 0; c < 6; ++c) Aij[c] += Si[c];
-        }
-        // pressure_only and coulomb walls are free-slip: they take no part in the velocity
-        // gradient, else a sand particle sliding past resting wall particles would build
-        // shear stress.
-        if (coulomb_ && kind_[j] != kSand) {
-          wall.momentum(mj, Aij, pi, gx, gy, gz);
-          const double w = kernel.value(std::sqrt(r2));
-          wnx += w * wall_nx[j];
-          wny += w * wall_ny[j];
-          wnz += w * wall_nz[j];
-        } else {
-          sum.momentum(mj, Aij, pi, gx, gy, gz);
-        }
-      }
-      if (coulomb_) {
-        // The walls push along their (kernel-averaged) normal only; what they would add
-        // along the wall is replaced by Coulomb friction, applied in advanceVelocity.
-        // Walls without stored normals (a hand-made particle set): the force's own direction.
-        double norm = std::sqrt(wnx * wnx + wny * wny + wnz * wnz);
-        if (!(norm > 0)) {
-          wnx = wall.ax, wny = wall.ay, wnz = wall.az;
-          norm = std::sqrt(wnx * wnx + wny * wny + wnz * wnz);
-        }
-        double push = 0;
-        if (norm > 0) {
-          wnx /= norm, wny /= norm, wnz /= norm;
-          const double fn = wall.ax * wnx + wall.ay * wny + wall.az * wnz;
-          sum.ax += fn * wnx;
-          sum.ay += fn * wny;
-          sum.az += fn * wnz;
-          push = fn;
-        }
-        d.push[i] = push;
-        d.nx[i] = wnx, d.ny[i] = wny, d.nz[i] = wnz;
-      }
-      const Sym6 dev{s.s[0][i], s.s[1][i], s.s[2][i], s.s[3][i], s.s[4][i], s.s[5][i]};
-      const Sym6 rate = jaumannRate(shear_modulus_, sum.L, dev);
-      for (int c = 0; c < 6; ++c) d.ds[c][i] = rate[c];
-      d.ax[i] = sum.ax + gx0;
-      d.ay[i] = sum.ay + gy0;
-      d.az[i] = sum.az + gz0;
-    } else {
-      // Dynamic boundary particle: fixed, only its density evolves (Crespo et al. 2007), and
-      // with summation density not even that; nothing to do far from sand.
-      for (int c = 0; c < 6; ++c) d.ds[c][i] = 0.0;
-      d.ax[i] = d.ay[i] = d.az[i] = 0.0;
-      if (coulomb_) d.push[i] = 0.0;
-      if (!summation_) {
-        // Walls far from sand have empty neighbour lists (sortParticles), so this is free.
-        // (Their lists hold sand only: sortParticles.)
-        for (const std::uint32_t j : neighbours_.of(static_cast<std::uint32_t>(i))) {
-          const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          if (r2 >= r2max) continue;
-          ++count;
-          const double F = kernel.gradFactor(std::sqrt(r2));
-          sum.continuity(mass[j], vxi - s.vx[j], vyi - s.vy[j], vzi - s.vz[j], F * dx, F * dy,
-                         F * dz);
-        }
-      }
-    }
-    d.drho[i] = sum.drho;
-    pairs += count;
-  }
-  stats_.pairs = pairs;
-}
-
-void Solver::evaluate(const State& s, Derivatives& d) {
-  if (params_.kernel == "wendland_c2")
-    evaluate(WendlandC2(h_), s, d);
-  else
-    evaluate(CubicSpline(h_), s, d);
-}
-
-void Solver::sumDensity(const State& s) {
-  if (params_.kernel == "wendland_c2")
-    sumDensity(WendlandC2(h_), s);
-  else
-    sumDensity(CubicSpline(h_), s);
 }
 
 double Solver::stableTimeStep(const State& s, const Derivatives& d) {

@@ -112,8 +112,10 @@ std::vector<std::int64_t> Solver::wallCrossings(const Kernel& kernel) const {
       behind = !facing;
     });
     if (!behind) continue;
+    // Over every particle in reach, not the half list (which lacks the sand of lower index);
+    // rare, as (a) holds for few grains.
     double wall = 0, all = 0;
-    forEachNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
+    grid_.forEachCandidate(static_cast<std::uint32_t>(i), [&](std::uint32_t j) {
       const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= r2max) return;

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Cell-linked list with particles sorted by cell. Cells have the side of the kernel support
-// and are numbered with x fastest, so the three cells (ix-1..ix+1, iy, iz) hold one
-// contiguous range of sorted particles: a neighbour query scans 9 contiguous ranges.
+// and are numbered along three index axes (ix fastest, iz slowest), which are the space axes
+// ordered by their number of cells, fewest first (CellGrid::build). The three cells
+// (ix-1..ix+1, iy, iz) then hold one contiguous range of sorted particles: a neighbour query
+// scans 9 contiguous ranges.
 #include <algorithm>
 #include <cstdint>
 #include <span>
@@ -76,7 +78,8 @@ class CellGrid {
  private:
   double cell_size_ = 0;
   double origin_[3] = {0, 0, 0};
-  std::uint32_t nx_ = 0, ny_ = 0, nz_ = 0;
+  int axis_[3] = {0, 1, 2};  // the index axes, fastest first: axis_[0] is 0 for x, 1 for y, 2 for z
+  std::uint32_t nx_ = 0, ny_ = 0, nz_ = 0;  // cells along the index axes axis_[0], [1], [2]
   std::vector<std::uint32_t> cell_of_;      // cell of each input particle
   std::vector<std::uint32_t> order_;        // permutation to cell order
   std::vector<std::uint32_t> sorted_cell_;  // cell of each sorted particle

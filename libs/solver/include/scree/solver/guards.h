@@ -42,7 +42,7 @@ struct GuardWarnings {
   long removed = 0;         // left-domain: sand particles removed from the run
   long wall_crossings = 0;  // wall-crossing: sand particles found behind a wall, summed over checks
   long wall_crossing_grains = 0;  // wall-crossing: distinct sand particles ever found so
-  long density = 0;         // density-runaway: particles outside the band, summed over steps
+  long density = 0;               // density-runaway: particles outside the band, summed over steps
   long total() const { return removed + wall_crossings + density; }
 };
 

@@ -65,6 +65,10 @@ class Solver {
   // checkpoint takes the same steps bit for bit.
   void rebuildListsNextStep() { lists_current_ = false; }
   std::size_t bytesPerParticle() const;
+  // Chunks the pair passes were cut into at the last sort, and their colours (the chunks of
+  // one colour run at once): NeighbourList::colour.
+  std::size_t pairChunks() const { return neighbours_.chunkCount(); }
+  int pairColours() const { return neighbours_.colourCount(); }
 
  private:
   struct State {  // pointers to one copy of the evolving fields
@@ -73,7 +77,8 @@ class Solver {
   };
   struct Derivatives {
     std::vector<double> ax, ay, az, drho;
-    std::array<std::vector<double>, 6> ds;
+    std::array<std::vector<double>, 6> ds;           // during a pass: grad v, L[0..5]
+    std::array<std::vector<double>, 3> grad_v_tail;  // during a pass: grad v, L[6..8]
     // Coulomb walls only (else empty): the walls' normal push on a sand particle per unit
     // mass (>= 0) and the unit wall normal it acts along, for the friction in slide().
     std::vector<double> push, nx, ny, nz;
@@ -81,7 +86,7 @@ class Solver {
   // Velocity v + dt a of sand particle i, less the Coulomb wall friction over dt.
   void advanceVelocity(const Derivatives& d, std::int64_t i, double dt, double& vx, double& vy,
                        double& vz) const;
-  void sortParticles();  // also rebuilds the neighbour lists
+  void sortParticles();  // also rebuilds the neighbour lists (solver_passes.cpp reads them)
   template <class F>
   void forEachNeighbour(std::uint32_t k, F&& f) const {
     for (const std::uint32_t j : neighbours_.of(k)) f(j);
@@ -94,6 +99,9 @@ class Solver {
   template <class Kernel>
   void sumDensity(const Kernel& kernel, const State& s);
   void sumDensity(const State& s);
+  template <class Kernel>
+  void sumWallDensities(const Kernel& kernel);
+  void sumWallDensities();  // wall_density_ of the active walls (solver_passes.cpp)
   bool densityPlausible(double rho_over_rho0) const;
   template <class Kernel>
   std::vector<std::int64_t> wallCrossings(const Kernel& kernel) const;  // solver_guards.cpp
@@ -111,7 +119,7 @@ class Solver {
   double h_, support_, cell_size_, sound_speed_, shear_modulus_;
   CellGrid grid_;
   NeighbourList neighbours_;
-  std::vector<std::int32_t> kind_;             // cached after each sort
+  std::vector<std::uint8_t> kind_;             // ParticleKind, cached after each sort
   std::vector<std::uint8_t> cells_near_sand_;  // per cell, after each sort
   // The particles a step works on, ascending, after each sort: the sand and the walls in cells
   // near it. The others are walls that no list reads and whose state cannot change, so every
@@ -122,6 +130,9 @@ class Solver {
   // Scratch, sized once: half-step state, the derivatives, sigma/rho^2 per particle.
   std::vector<double> hx_, hy_, hz_, hvx_, hvy_, hvz_, hrho_;
   std::array<std::vector<double>, 6> hs_;
+  // Summed density only: per active wall, m W(0) plus the sum over the other walls (fixed,
+  // so summed once per sort); the passes add the sand's share.
+  std::vector<double> wall_density_;
   // One set of derivatives serves both passes: the predictor has used the first pass's
   // before the second pass overwrites them, and the corrector reads the second's only.
   Derivatives deriv_;
@@ -136,7 +147,8 @@ class Solver {
   bool lists_current_ = false;  // grid and neighbour lists match the particles' order
   double drift_ = 0;  // the sum over steps since the lists were built of the largest travel, m
   GuardWarnings warnings_;
-  std::vector<std::int32_t> crossed_ids_;  // sorted ids of the grains counted in wall_crossing_grains
+  std::vector<std::int32_t>
+      crossed_ids_;  // sorted ids of the grains counted in wall_crossing_grains
   std::array<long, 5> warnings_printed_{};  // per GuardKind, from kNotFinite
 };
 
