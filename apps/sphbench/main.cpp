@@ -46,6 +46,7 @@ struct Options {
   bool sweep = false;
   std::vector<long> sizes{10000, 30000, 100000, 300000, 1000000, 2000000};
   std::vector<int> thread_list{1, 2};
+  long rebuild_every = 0;  // 0: when the solver's skin criterion asks
   bool quiet = false;
 };
 
@@ -238,6 +239,7 @@ json runOne(const Options& opt, long target, int threads) {
   std::uint64_t pairs = 0;
   const double t0 = now();
   for (long k = 0; k < steps; ++k) {
+    if (opt.rebuild_every > 0 && k % opt.rebuild_every == 0) solver.rebuildListsNextStep();
     solver.step();
     pairs += solver.lastStats().pairs;
   }
@@ -293,6 +295,9 @@ json runOne(const Options& opt, long target, int threads) {
   // Sorts and list rebuilds inside the timed window: with Verlet lists a short window may
   // hold none, and then its figure leaves their cost out (docs/performance.md).
   r["list_rebuilds"] = p1.sorts - p0.sorts;
+  r["rebuild_every"] = opt.rebuild_every;
+  r["pair_chunks"] = solver.pairChunks();
+  r["pair_colours"] = solver.pairColours();
   return r;
 }
 
@@ -312,9 +317,12 @@ void printRun(const json& r) {
       r["sim_time_at_timing_start_s"].get<double>(), r["sim_time_at_end_s"].get<double>(),
       r["max_speed_at_timing_start_m_per_s"].get<double>());
   std::printf("wall time               %.3f s\n", wall);
-  std::printf("list rebuilds           %ld in the timed steps%s\n", r["list_rebuilds"].get<long>(),
-              r["list_rebuilds"].get<long>() == 0 ? " (none: their cost is not in the figures)"
-                                                  : "");
+  std::printf(
+      "list rebuilds           %ld in the timed steps%s%s\n", r["list_rebuilds"].get<long>(),
+      r["rebuild_every"].get<long>() > 0 ? " (forced by --rebuild-every)" : "",
+      r["list_rebuilds"].get<long>() == 0 ? " (none: their cost is not in the figures)" : "");
+  std::printf("pair chunks             %ld in %d colours (the chunks of one colour run at once)\n",
+              r["pair_chunks"].get<long>(), r["pair_colours"].get<int>());
   std::printf("particle_steps_per_s    %.4g\n", r["particle_steps_per_s"].get<double>());
   std::printf("cost per particle-step  %.4g us (%.4g core-us)\n",
               1e6 * r["seconds_per_particle_step"].get<double>(),
@@ -453,6 +461,12 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   app.add_option("--thread-list", opt.thread_list, "thread counts for --sweep (default 1,2)")
       ->delimiter(',');
+  app.add_option("--rebuild-every", opt.rebuild_every,
+                 "sort and rebuild the neighbour lists every K timed steps, so that windows of "
+                 "any size carry the same share of that cost (default 0: only when the "
+                 "particles have moved far enough, which a short window of a slow column may "
+                 "never see)")
+      ->check(CLI::Range(0L, 1000000L));
   app.add_flag("-q,--quiet", opt.quiet, "no progress lines on stderr");
   try {
     app.parse(argc, argv);
