@@ -14,7 +14,8 @@ set_tests_properties(case.column_collapse_a0.9.coarse PROPERTIES LABELS case TIM
 # 59.3 % measured at 3.0 s, one thread (docs/validation.md). With guards.action warn: at this
 # dp a few grains (about 7 of 1,384 at a time) sit in the stakes' corners, which the wall-crossing
 # guard flags; the count is in the run's log. 442 s on 2 cores (fresh clone, 2026-12-14), where
-# it gave 59.32 %, the same figure as the 1-thread run.
+# it gave 59.32 %, the same figure as the 1-thread run; 236 s and 59.32 % again after the
+# symmetric pair passes (fresh clone of 3d1d875).
 add_test(NAME case.stake_rows_case2.coarse
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stake_rows.sh $<TARGET_FILE_DIR:sphrun>
                  ${PROJECT_SOURCE_DIR}/cases/stake_rows_case2/case.yaml
