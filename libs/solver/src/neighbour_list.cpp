@@ -7,11 +7,11 @@
 namespace scree::solver {
 
 // Chunks of about equal work (an owner weighs its entries plus one). A chunk writes to its
-// owners and their list entries, which lie in an index interval: particles
-// are sorted by cell, so a pair spans at most about one layer of cells in index order. Chunks of
-// one colour must write disjoint intervals. The most chunks (up to kMaxChunks) and, for them, the
-// fewest colours (2, else 3) that pass are kept; fewer, thicker chunks are tried when chunks
-// are thinner than a pair's reach. A single chunk is always safe.
+// owners and their list entries, which lie in an index interval: particles are sorted by
+// cell, so a pair spans at most about one layer of cells in index order. Chunks of one colour
+// must write disjoint intervals. The most chunks (up to kMaxChunks) and, for them, the fewest
+// colours (2, else 3) that pass are kept; fewer, thicker chunks are tried when chunks are
+// thinner than a pair's reach. A single chunk is always safe.
 void NeighbourList::colour(std::span<const std::uint32_t> owners) {
   const std::size_t na = owners.size();
   std::uint64_t total = 0;
