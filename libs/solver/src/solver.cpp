@@ -73,8 +73,8 @@ std::size_t Solver::bytesPerParticle() const {
   std::size_t fields = 0;
   for (const auto& f : particles_.fields())
     fields += static_cast<std::size_t>(f.components) * (f.type == FieldType::Float64 ? 8 : 4);
-  const std::size_t scratch =
-      (7 + 6) * 8 + (coulomb_ ? 17 : 13) * 8 + 6 * 8 + 1 /*kind*/ + 4 /*active*/;
+  const std::size_t scratch = (7 + 6) * 8 + (coulomb_ ? 17 : 13) * 8 + 6 * 8 +
+                              (summation_ ? 8 : 0) /*wall_density_*/ + 1 /*kind*/ + 4 /*active*/;
   const std::size_t n = std::max<std::size_t>(particles_.size(), 1);
   const std::size_t permute_bits = (n + 63) / 64 * 8;  // ParticleSet::permute's scratch
   return fields + scratch + grid_.bytesPerParticle() +

@@ -2,8 +2,6 @@
 // The two pair passes of a step: summed density and the derivatives (continuity, momentum,
 // velocity gradient and Jaumann rate). Both evaluate each pair once over the half lists and add
 // its share to both particles (NeighbourList: owners, chunks and colours).
-#include <omp.h>
-
 #include <cmath>
 
 #include "scree/solver/kernels.h"
@@ -74,25 +72,6 @@ void Solver::sumWallDensities(const Kernel& kernel) {
   }
 }
 
-namespace {
-// grad v of particle j gains -V (v_ij (x) g) from a pair whose owner holds the sums
-// (PairSums::velocityGradient with the pair's own v_ij and g: the sign flips of v_ji and g_ji
-// cancel).
-inline void addVelocityGradient(double* const* L, std::uint32_t j, double volume, double vx,
-                                double vy, double vz, double gx, double gy, double gz) {
-  const double wx = -volume * vx, wy = -volume * vy, wz = -volume * vz;
-  L[0][j] += wx * gx;
-  L[1][j] += wx * gy;
-  L[2][j] += wx * gz;
-  L[3][j] += wy * gx;
-  L[4][j] += wy * gy;
-  L[5][j] += wy * gz;
-  L[6][j] += wz * gx;
-  L[7][j] += wz * gy;
-  L[8][j] += wz * gz;
-}
-}  // namespace
-
 // SPEC section 3 (Bui et al. 2008 eqs. 19-21 with the dynamic boundary of Crespo et al. 2007).
 // Pairs are owned by their sand particle (sand-sand: the lower index). The owner adds the
 // pair's terms to itself and to j: continuity m v_ij . g to both, the momentum term
@@ -161,13 +140,12 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
         if (kind_[j] == kSand) {
           count += 2;
           drho[j] += mi * vdotg;
-          const double fx = (Aij[0] - pi) * gx + Aij[3] * gy + Aij[5] * gz;
-          const double fy = Aij[3] * gx + (Aij[1] - pi) * gy + Aij[4] * gz;
-          const double fz = Aij[5] * gx + Aij[4] * gy + (Aij[2] - pi) * gz;
-          sum.ax += mj * fx, sum.ay += mj * fy, sum.az += mj * fz;
-          ax[j] -= mi * fx, ay[j] -= mi * fy, az[j] -= mi * fz;
+          const PairForce f(Aij, pi, gx, gy, gz);  // once, for both particles
+          sum.ax += mj * f.x, sum.ay += mj * f.y, sum.az += mj * f.z;
+          ax[j] -= mi * f.x, ay[j] -= mi * f.y, az[j] -= mi * f.z;
           sum.velocityGradient(mj / rhoj, dvx, dvy, dvz, gx, gy, gz);
-          addVelocityGradient(L, j, volume_i, dvx, dvy, dvz, gx, gy, gz);
+          addVelocityGradient([&](int c) -> double& { return L[c][j]; }, volume_i, dvx, dvy, dvz,
+                              gx, gy, gz);
           continue;
         }
         // A wall: with integrated density it takes the continuity term (Crespo et al. 2007);

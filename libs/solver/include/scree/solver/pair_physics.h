@@ -17,6 +17,33 @@ struct ArtificialViscosity {
   }
 };
 
+// The pair's stress term (A - Pi I) . g, A = sigma_i/rho_i^2 + sigma_j/rho_j^2
+// (xx yy zz xy yz zx): particle i gains m_j times it, j loses m_i times it.
+struct PairForce {
+  double x, y, z;
+  PairForce(const double* A, double pi, double gx, double gy, double gz)
+      : x((A[0] - pi) * gx + A[3] * gy + A[5] * gz),
+        y(A[3] * gx + (A[1] - pi) * gy + A[4] * gz),
+        z(A[5] * gx + A[4] * gy + (A[2] - pi) * gz) {}
+};
+
+// The pair's velocity-gradient term -V (v_ij (x) g), row-major, added to L: particle i takes
+// it with V = V_j, and j with V = V_i (the sign flips of v_ji and g_ji cancel).
+template <class L9>
+void addVelocityGradient(L9&& L, double volume, double vx, double vy, double vz, double gx,
+                         double gy, double gz) {
+  const double wx = -volume * vx, wy = -volume * vy, wz = -volume * vz;
+  L(0) += wx * gx;
+  L(1) += wx * gy;
+  L(2) += wx * gz;
+  L(3) += wy * gx;
+  L(4) += wy * gy;
+  L(5) += wy * gz;
+  L(6) += wz * gx;
+  L(7) += wz * gy;
+  L(8) += wz * gz;
+}
+
 // Accumulators of one particle i over its neighbours j.
 struct PairSums {
   double drho = 0;                // continuity: sum m_j v_ij . g
@@ -28,23 +55,16 @@ struct PairSums {
   }
   // A is sigma_i/rho_i^2 + sigma_j/rho_j^2 (xx yy zz xy yz zx), pi the viscosity term.
   void momentum(double m_j, const double* A, double pi, double gx, double gy, double gz) {
-    ax += m_j * ((A[0] - pi) * gx + A[3] * gy + A[5] * gz);
-    ay += m_j * (A[3] * gx + (A[1] - pi) * gy + A[4] * gz);
-    az += m_j * (A[5] * gx + A[4] * gy + (A[2] - pi) * gz);
+    const PairForce f(A, pi, gx, gy, gz);
+    ax += m_j * f.x;
+    ay += m_j * f.y;
+    az += m_j * f.z;
   }
   // (v_ij given; v_j - v_i = -v_ij.) Sign checked by the rigid-rotation test.
   void velocityGradient(double volume_j, double vx, double vy, double vz, double gx, double gy,
                         double gz) {
-    const double wx = -volume_j * vx, wy = -volume_j * vy, wz = -volume_j * vz;
-    L[0] += wx * gx;
-    L[1] += wx * gy;
-    L[2] += wx * gz;
-    L[3] += wy * gx;
-    L[4] += wy * gy;
-    L[5] += wy * gz;
-    L[6] += wz * gx;
-    L[7] += wz * gy;
-    L[8] += wz * gz;
+    addVelocityGradient([this](int c) -> double& { return L[c]; }, volume_j, vx, vy, vz, gx, gy,
+                        gz);
   }
 };
 
