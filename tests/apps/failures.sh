@@ -106,9 +106,10 @@ case $mode in
     frames_readable "$out"
     ;;
   folder_removed)
-    # A run long enough (2 s simulated, some 10 s of wall time) that the removal comes while
-    # it runs, on any machine speed.
-    "$bin/sphprep" "$case_file" --set dp=0.02 --set time.end=2 --set time.output_interval=0.01 \
+    # A run far longer (200 s simulated) than the removal takes, on any machine speed: 2 s,
+    # some 10 s of wall time when written, took under a second once the solver got faster,
+    # and the run could end before the removal. It ends at the first write after it.
+    "$bin/sphprep" "$case_file" --set dp=0.02 --set time.end=200 --set time.output_interval=0.01 \
       -o "$work/long" -q || fail "sphprep failed"
     out=$work/frames
     "$bin/sphrun" "$work/long/scene.h5" -o "$out" --threads 1 -q >"$work/out" 2>"$work/err" &
