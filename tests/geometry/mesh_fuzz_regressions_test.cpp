@@ -96,6 +96,18 @@ TEST(MeshFuzzRegressions, DamagedPlyHeaderIsRefusedBeforeReading) {
   EXPECT_THAT(
       readError("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"),
       HasSubstr("no end_header"));
+  // assimp takes the magic in any case and after leading line ends, and its parser looped for
+  // ever on this header, which has no end_header (CI's fuzz step: a timeout). Checked too, and
+  // under any extension, since assimp picks its PLY reader by content.
+  const std::string mixed_case =
+      "plY\nformat ascii 1.0\nelement vertex 4\nproperty float y\nproperty float z\n"
+      "element face 4\npropeder\n0 0 0\n1 0 0\n";
+  EXPECT_THAT(readError("mixed_case.ply", mixed_case),
+              HasSubstr("mixed_case.ply: PLY header line 7"));
+  EXPECT_THAT(readError("mixed_case.obj", "\n\n" + mixed_case),
+              HasSubstr("unknown keyword 'propeder'"));
+  EXPECT_THAT(readError("no_magic.ply", "format ascii 1.0\nend_header\n"),
+              HasSubstr("no_magic.ply: a PLY file starts with the word 'ply'"));
 }
 
 // A PLY face whose index count is damaged ("3XXX..."): assimp's reader marked the mesh as

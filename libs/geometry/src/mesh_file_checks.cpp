@@ -68,6 +68,19 @@ std::size_t plyTypeBytes(const std::string& type) {
   return 0;
 }
 
+std::string lowerCase(std::string text) {
+  for (char& ch : text) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return text;
+}
+
+// Where assimp's PLY reader would find its magic: it skips the line ends a file starts with
+// and takes "ply" in any case (PlyLoader.cpp, InternReadFile). npos: not a PLY file to assimp.
+std::size_t plyMagicAt(const std::string& head) {
+  const std::size_t at = head.find_first_not_of(std::string_view("\r\n\f\0", 4));
+  if (at == std::string::npos || head.size() - at < 3) return std::string::npos;
+  return lowerCase(head.substr(at, 3)) == "ply" ? at : std::string::npos;
+}
+
 [[noreturn]] void badPlyHeader(const std::string& path, int line, const std::string& what) {
   throw Error(path + ": PLY header line " + std::to_string(line) + ": " + what +
               ": the file is damaged or not a PLY file; re-export it");
@@ -97,7 +110,8 @@ void checkPly(const std::string& path, const std::string& head, std::uintmax_t s
     std::vector<std::string> w;
     for (std::string word; words >> word;) w.push_back(word);
     if (number == 1) {
-      if (w.size() != 1 || w[0] != "ply") badPlyHeader(path, number, "it must say 'ply'");
+      if (w.size() != 1 || lowerCase(w[0]) != "ply")
+        badPlyHeader(path, number, "it must say 'ply'");
       continue;
     }
     if (w.empty()) continue;
@@ -218,8 +232,15 @@ void checkDeclaredCounts(const std::string& path, const std::string& extension,
                          std::uintmax_t size) {
   if (extension == ".stl") checkBinaryStl(path, size);
   const std::string head = readHead(path, kHeaderBytes);
-  if (head.compare(0, 3, "ply") == 0)
-    checkPly(path, head, size);
+  // Whatever the extension: assimp picks its PLY importer by content (a "ply" in the first
+  // 200 bytes) before its STL one. Its header parser loops for ever on a header with no
+  // end_header; CI's fuzz step found one whose magic read "plY", which the check then missed.
+  if (const std::size_t magic = plyMagicAt(head); magic != std::string::npos)
+    checkPly(path, head.substr(magic), size);
+  else if (extension == ".ply")
+    throw Error(path +
+                ": a PLY file starts with the word 'ply', but this one does not: the file "
+                "is damaged or not a PLY file; re-export it");
   else if (extension == ".off" || startsOffKeyword(head))  // .off: assimp's OFF importer
     checkOff(path, head, size);
 }
