@@ -7,6 +7,7 @@
 // the floor's radius, cut to --floor-factor times the column's radius so that most particles
 // are sand. The solver then runs warm-up steps (the column starts to fall) and the timed steps;
 // nothing but Solver::step() runs inside the timed loop.
+#include <malloc.h>
 #include <omp.h>
 #include <unistd.h>
 
@@ -96,6 +97,13 @@ double statusBytes(const std::string& key) {
   while (std::getline(in, line))
     if (line.rfind(key + ":", 0) == 0) return 1024.0 * std::atof(line.c_str() + key.size() + 1);
   return 0;
+}
+
+// Bytes the heap has handed out and not taken back (glibc's count: small blocks plus mmapped
+// ones), whatever pages the allocator keeps resident: how much memory the program holds.
+double heapBytesInUse() {
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<double>(info.uordblks + info.hblkhd);
 }
 
 std::string gitDescribe() {
@@ -212,7 +220,7 @@ Counts countKinds(const scree::ParticleSet& p) {
 json runOne(const Options& opt, long target, int threads) {
   if (threads > 0) omp_set_num_threads(threads);
   const int used_threads = omp_get_max_threads();
-  const double rss0 = statusBytes("VmRSS");
+  const double rss0 = statusBytes("VmRSS"), heap0 = heapBytesInUse();
   const double t_setup0 = now();
   Scene scene = sceneFor(opt.case_path, target, opt.floor_factor);
   scree::ParticleSet& particles = scene.built.particles;
@@ -228,6 +236,9 @@ json runOne(const Options& opt, long target, int threads) {
                  n, counts.sand, counts.wall, dp, used_threads, warmup, steps);
 
   scree::solver::Solver solver(scene.params, particles);
+  // Give the scene builder's freed scratch back to the system (glibc keeps freed heap pages),
+  // so that the RSS growth below counts what the run holds, not what building it left behind.
+  malloc_trim(0);
   const double t_setup1 = now();
   for (long k = 0; k < warmup; ++k) solver.step();
   const double t_warm = now();
@@ -245,7 +256,7 @@ json runOne(const Options& opt, long target, int threads) {
   }
   const double t1 = now();
   const scree::solver::PhaseSeconds p1 = solver.phaseSeconds();
-  const double rss1 = statusBytes("VmRSS");
+  const double rss1 = statusBytes("VmRSS"), heap1 = heapBytesInUse();
 
   const double wall = t1 - t0;
   const double particle_steps = static_cast<double>(n) * static_cast<double>(steps);
@@ -283,6 +294,11 @@ json runOne(const Options& opt, long target, int threads) {
   r["neighbours_per_particle_counts"] =
       "sand particles; ordered pairs within the support, self excluded";
   r["bytes_per_particle"] = solver.bytesPerParticle();
+  // Three views of the memory: the solver's own account of its arrays (the figure tracked),
+  // what the heap handed out over the run's setup and steps (the particle set, the solver,
+  // everything), and the RSS growth (also pages the allocator keeps after the scene builder
+  // freed its scratch).
+  r["heap_growth_bytes_per_particle"] = (heap1 - heap0) / static_cast<double>(n);
   r["rss_growth_bytes_per_particle"] = (rss1 - rss0) / static_cast<double>(n);
   r["peak_rss_bytes"] = statusBytes("VmHWM");
   json ph;
@@ -329,8 +345,9 @@ void printRun(const json& r) {
               1e6 * r["core_seconds_per_particle_step"].get<double>());
   std::printf("pair_interactions_per_s %.4g\n", r["pair_interactions_per_s"].get<double>());
   std::printf("neighbours_per_particle %.2f (sand)\n", r["neighbours_per_particle"].get<double>());
-  std::printf("bytes_per_particle      %ld (solver's account; RSS growth %.0f)\n",
+  std::printf("bytes_per_particle      %ld (solver's account; heap growth %.0f, RSS growth %.0f)\n",
               r["bytes_per_particle"].get<long>(),
+              r["heap_growth_bytes_per_particle"].get<double>(),
               r["rss_growth_bytes_per_particle"].get<double>());
   std::printf(
       "phases                  sort/search %.3f s (%.1f %%), forces %.3f s (%.1f %%), "

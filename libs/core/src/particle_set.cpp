@@ -43,6 +43,13 @@ void ParticleSet::resize(std::size_t n) {
   size_ = n;
 }
 
+void ParticleSet::shrinkToFit() {
+  for (auto& f : f64_)
+    for (auto& c : f) c.shrink_to_fit();
+  for (auto& f : i32_)
+    for (auto& c : f) c.shrink_to_fit();
+}
+
 namespace {
 template <class Storage>
 auto& componentOf(Storage& storage, const FieldSpec& spec, int component, bool type_ok) {

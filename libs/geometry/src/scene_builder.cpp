@@ -327,6 +327,7 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
       params.domain_max[a] = hi[a] + margin;
     }
   }
+  scene.particles.shrinkToFit();  // the parts were appended one by one
   return scene;
 }
 

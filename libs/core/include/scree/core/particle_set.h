@@ -32,6 +32,9 @@ class ParticleSet {
 
   std::size_t size() const { return size_; }
   void resize(std::size_t n);
+  // Returns every column's spare capacity (growing by resize or append can leave up to twice
+  // the size allocated): for a set that is built and will not grow.
+  void shrinkToFit();
 
   // One array per component (component c of particle i is f64(name, c)[i]).
   std::span<double> f64(std::string_view name, int component = 0);
