@@ -4,6 +4,7 @@ add_executable(solver_tests
   guards_test.cpp
   kernels_test.cpp
   materials_test.cpp
+  memory_account_test.cpp
   pair_symmetry_test.cpp
   solver_physics_test.cpp
   viscosity_test.cpp

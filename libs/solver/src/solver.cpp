@@ -65,7 +65,8 @@ void Solver::resizeScratch() {
   if (summation_) wall_density_.resize(n);
   if (coulomb_)
     for (auto* v : {&deriv_.push, &deriv_.nx, &deriv_.ny, &deriv_.nz}) v->resize(n);
-  for (auto& v : stress_over_rho2_) v.resize(n);
+  pressure_.resize(n);
+  inv_rho2_.resize(n);
   kind_.resize(n);
 }
 
@@ -73,7 +74,7 @@ std::size_t Solver::bytesPerParticle() const {
   std::size_t fields = 0;
   for (const auto& f : particles_.fields())
     fields += static_cast<std::size_t>(f.components) * (f.type == FieldType::Float64 ? 8 : 4);
-  const std::size_t scratch = (7 + 6) * 8 + (coulomb_ ? 17 : 13) * 8 + 6 * 8 +
+  const std::size_t scratch = (7 + 6) * 8 + (coulomb_ ? 17 : 13) * 8 + 2 * 8 +
                               (summation_ ? 8 : 0) /*wall_density_*/ + 1 /*kind*/ + 4 /*active*/;
   const std::size_t n = std::max<std::size_t>(particles_.size(), 1);
   const std::size_t permute_bits = (n + 63) / 64 * 8;  // ParticleSet::permute's scratch
@@ -150,27 +151,16 @@ void Solver::sortParticles() {
 void Solver::prepareStress(const State& s) {
   const double rho0 = params_.material.density;
   const double K = params_.bulk_modulus;
+  const double cutoff = yield_.tensionCutoffPressure();
   const auto na = static_cast<std::int64_t>(active_.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t a = 0; a < na; ++a) {
     const std::int64_t i = active_[static_cast<std::size_t>(a)];
     const double rho = s.rho[i];
-    const double inv = 1.0 / (rho * rho);
-    double p = K * (rho / rho0 - 1.0);
-    if (kind_[i] == kSand) {
-      Sym6 dev{s.s[0][i], s.s[1][i], s.s[2][i], s.s[3][i], s.s[4][i], s.s[5][i]};
-      p = std::max(p, yield_.tensionCutoffPressure());
-      stress_over_rho2_[0][i] = (dev[0] - p) * inv;
-      stress_over_rho2_[1][i] = (dev[1] - p) * inv;
-      stress_over_rho2_[2][i] = (dev[2] - p) * inv;
-      stress_over_rho2_[3][i] = dev[3] * inv;
-      stress_over_rho2_[4][i] = dev[4] * inv;
-      stress_over_rho2_[5][i] = dev[5] * inv;
-    } else {
-      p = std::max(p, 0.0);
-      stress_over_rho2_[0][i] = stress_over_rho2_[1][i] = stress_over_rho2_[2][i] = -p * inv;
-      stress_over_rho2_[3][i] = stress_over_rho2_[4][i] = stress_over_rho2_[5][i] = 0.0;
-    }
+    const double p = K * (rho / rho0 - 1.0);
+    // A wall carries pressure only (the dynamic boundary of Crespo et al. 2007), never tension.
+    pressure_[i] = kind_[i] == kSand ? std::max(p, cutoff) : std::max(p, 0.0);
+    inv_rho2_[i] = 1.0 / (rho * rho);
   }
 }
 

@@ -9,6 +9,16 @@
 #include "scree/solver/solver.h"
 
 namespace scree::solver {
+namespace {
+
+// sigma/rho^2 = (s - p I)/rho^2 of particle i (xx yy zz xy yz zx), from its deviatoric stress s
+// and the pressure p and 1/rho^2 that prepareStress left (Bui et al. 2008 eq. 20).
+Sym6 stressOverRho2(const double* const (&s)[6], std::uint32_t i, double p, double inv_rho2) {
+  return {(s[0][i] - p) * inv_rho2, (s[1][i] - p) * inv_rho2, (s[2][i] - p) * inv_rho2,
+          s[3][i] * inv_rho2,       s[4][i] * inv_rho2,       s[5][i] * inv_rho2};
+}
+
+}  // namespace
 
 // Summation density (Monaghan 1992 eq. 2.7): rho_i = sum_j m_j W_ij, the particle itself
 // included. Over sand and walls alike, so a wall holds its sand up by the packing alone.
@@ -88,7 +98,8 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
   const ArtificialViscosity viscosity{params_.viscosity_alpha, params_.viscosity_beta,
                                       params_.viscosity_epsilon, h_, sound_speed_};
   const double gx0 = params_.gravity[0], gy0 = params_.gravity[1], gz0 = params_.gravity[2];
-  const auto& A = stress_over_rho2_;
+  const double* const pressure = pressure_.data();
+  const double* const inv_rho2 = inv_rho2_.data();
   const bool no_slip = params_.boundary_model == "no_slip";
   const double* wall_nx = particles_.f64(field::kNormal, 0).data();
   const double* wall_ny = particles_.f64(field::kNormal, 1).data();
@@ -119,11 +130,11 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
       PairSums wall;  // coulomb: the walls' share of the momentum sum, kept apart
       double wnx = 0, wny = 0, wnz = 0;  // coulomb: kernel-weighted sum of the wall normals
       std::uint64_t count = 0;
-      const double Ai[6] = {A[0][i], A[1][i], A[2][i], A[3][i], A[4][i], A[5][i]};
+      const Sym6 Ai = stressOverRho2(s.s, i, pressure[i], inv_rho2[i]);
       // What a no-slip wall adds for this particle: its deviatoric stress, mirrored.
-      const double inv_rho2 = no_slip ? 1.0 / (rhoi * rhoi) : 0.0;
-      const double Si[6] = {s.s[0][i] * inv_rho2, s.s[1][i] * inv_rho2, s.s[2][i] * inv_rho2,
-                            s.s[3][i] * inv_rho2, s.s[4][i] * inv_rho2, s.s[5][i] * inv_rho2};
+      const double mirror = no_slip ? inv_rho2[i] : 0.0;
+      const double Si[6] = {s.s[0][i] * mirror, s.s[1][i] * mirror, s.s[2][i] * mirror,
+                            s.s[3][i] * mirror, s.s[4][i] * mirror, s.s[5][i] * mirror};
       for (const std::uint32_t j : neighbours_.of(i)) {
         const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
@@ -135,9 +146,10 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
         const double vdotg = dvx * gx + dvy * gy + dvz * gz;
         sum.drho += mj * vdotg;
         const double pi = viscosity(dvx * dx + dvy * dy + dvz * dz, r2, rhoi, rhoj);
-        double Aij[6] = {Ai[0] + A[0][j], Ai[1] + A[1][j], Ai[2] + A[2][j],
-                         Ai[3] + A[3][j], Ai[4] + A[4][j], Ai[5] + A[5][j]};
         if (kind_[j] == kSand) {
+          const Sym6 Aj = stressOverRho2(s.s, j, pressure[j], inv_rho2[j]);
+          const double Aij[6] = {Ai[0] + Aj[0], Ai[1] + Aj[1], Ai[2] + Aj[2],
+                                 Ai[3] + Aj[3], Ai[4] + Aj[4], Ai[5] + Aj[5]};
           count += 2;
           drho[j] += mi * vdotg;
           const PairForce f(Aij, pi, gx, gy, gz);  // once, for both particles
@@ -152,6 +164,9 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
         // with summation density its density is summed, and nothing else of it changes.
         count += summation_ ? 1 : 2;
         if (!summation_) drho[j] += mi * vdotg;
+        // A wall's sigma/rho^2 is its pressure's alone: -p/rho^2 I.
+        const double Aw = -pressure[j] * inv_rho2[j];
+        double Aij[6] = {Ai[0] + Aw, Ai[1] + Aw, Ai[2] + Aw, Ai[3] + 0.0, Ai[4] + 0.0, Ai[5] + 0.0};
         if (no_slip) {
           // v_wall = -v_i mirrored across the wall, so v_ij = 2 v_i (wall at rest).
           sum.velocityGradient(mj / rhoj, 2.0 * dvx, 2.0 * dvy, 2.0 * dvz, gx, gy, gz);

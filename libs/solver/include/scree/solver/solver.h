@@ -109,7 +109,7 @@ class Solver {
   void warnOnce(GuardKind kind, long count, const GuardError& first);
   void removeOutside();
   void resizeScratch();                // to particles_.size()
-  void prepareStress(const State& s);  // sigma/rho^2 per particle
+  void prepareStress(const State& s);  // pressure_ and inv_rho2_
   double stableTimeStep(const State& s, const Derivatives& d);
   double applyReturnMap(double rho, Sym6& dev) const;  // returns the density after it
 
@@ -127,7 +127,7 @@ class Solver {
   // only their share of the sort.
   std::vector<std::uint32_t> active_;
   bool check_all_ = true;  // the next guard check covers every particle (set by each sort)
-  // Scratch, sized once: half-step state, the derivatives, sigma/rho^2 per particle.
+  // Scratch, sized once: half-step state, the derivatives, pressure and 1/rho^2.
   std::vector<double> hx_, hy_, hz_, hvx_, hvy_, hvz_, hrho_;
   std::array<std::vector<double>, 6> hs_;
   // Summed density only: per active wall, m W(0) plus the sum over the other walls (fixed,
@@ -136,7 +136,10 @@ class Solver {
   // One set of derivatives serves both passes: the predictor has used the first pass's
   // before the second pass overwrites them, and the corrector reads the second's only.
   Derivatives deriv_;
-  std::array<std::vector<double>, 6> stress_over_rho2_;
+  // Per active particle, from prepareStress: the pressure (cut at the tension limit) and
+  // 1/rho^2. A pair forms sigma/rho^2 = (s - p I)/rho^2 from these and the deviatoric stress
+  // it reads anyway: 16 bytes a particle, where the six components kept took 48.
+  std::vector<double> pressure_, inv_rho2_;
   bool summation_ = true;     // density_model == "summation"
   bool coulomb_ = false;      // boundary_model == "coulomb"
   double wall_friction_ = 0;  // tan of the wall friction angle
