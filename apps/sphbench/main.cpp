@@ -288,6 +288,11 @@ json runOne(const Options& opt, long target, int threads) {
   r["particle_steps_per_s"] = particle_steps / wall;
   r["seconds_per_particle_step"] = wall / particle_steps;
   r["core_seconds_per_particle_step"] = wall * used_threads / particle_steps;
+  // Per sand particle: walls own no pairs and cost little, and their share of the column's
+  // particles falls from about a third at 10k to a tenth at 1M, which alone makes the cost per
+  // particle-step (all particles) look size-dependent.
+  r["seconds_per_sand_particle_step"] =
+      wall / (static_cast<double>(counts.sand) * static_cast<double>(steps));
   r["pair_interactions_per_s"] = pair_terms / wall;
   r["neighbours_per_particle"] =
       static_cast<double>(pairs) / static_cast<double>(steps) / static_cast<double>(counts.sand);
@@ -415,23 +420,27 @@ json sweep(const Options& opt) {
     }
   }
   json flatness = json::array();
-  for (const int t : opt.thread_list) {
-    double lo = 1e300, hi = 0;
-    for (const auto& r : runs)
-      if (r["threads"].get<int>() == t) {
-        const double c = r["seconds_per_particle_step"].get<double>();
-        lo = std::min(lo, c);
-        hi = std::max(hi, c);
+  for (const int t : opt.thread_list)
+    for (const char* per : {"particle", "sand_particle"}) {
+      const std::string key = std::string("seconds_per_") + per + "_step";
+      double lo = 1e300, hi = 0;
+      for (const auto& r : runs)
+        if (r["threads"].get<int>() == t) {
+          const double c = r[key].get<double>();
+          lo = std::min(lo, c);
+          hi = std::max(hi, c);
+        }
+      if (hi > 0) {
+        flatness.push_back({{"threads", t},
+                            {"per", per},
+                            {"min_" + key, lo},
+                            {"max_" + key, hi},
+                            {"max_over_min", hi / lo}});
+        std::printf("cost per %s-step on %d threads: %.4g .. %.4g us (max/min %.3f)\n",
+                    per == std::string("particle") ? "particle" : "sand particle", t, 1e6 * lo,
+                    1e6 * hi, hi / lo);
       }
-    if (hi > 0) {
-      flatness.push_back({{"threads", t},
-                          {"min_seconds_per_particle_step", lo},
-                          {"max_seconds_per_particle_step", hi},
-                          {"max_over_min", hi / lo}});
-      std::printf("cost per particle-step on %d threads: %.4g .. %.4g us (max/min %.3f)\n", t,
-                  1e6 * lo, 1e6 * hi, hi / lo);
     }
-  }
   json out;
   out["runs"] = runs;
   out["speedup"] = speedups;
@@ -452,8 +461,9 @@ int main(int argc, char** argv) {
       "neighbours per sand particle, bytes per particle, the phase split and the machine.\n"
       "Automatic step counts (depend on N only): warm-up clamp(2e7/N, 5, 300),\n"
       "timed clamp(1e7/N, 5, 200).\n"
-      "--sweep runs every --sizes at every --thread-list and reports cost per particle-step\n"
-      "and the speed-up.\n"
+      "--sweep runs every --sizes at every --thread-list and reports the cost per\n"
+      "particle-step and per sand particle-step (walls own no pairs; their share falls\n"
+      "with N), and the speed-up.\n"
       "\n"
       "Exit codes: 0 done, 1 bad command line, 2 bad case file, 3 other failure,\n"
       "4 a guard tripped during the run."};
