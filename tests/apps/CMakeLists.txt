@@ -191,8 +191,9 @@ endforeach()
 
 # Run guards triggered on purpose (issue 5): a grain inside a wall's layers (wall-crossing,
 # exit 14) and sand running out of the domain (left-domain, exit 11), each stopping the run
-# and, with guards.action: warn, going on with a count. guards.sh says what each asserts.
-foreach(mode wall_crossing left_domain)
+# and, with guards.action: warn, going on with a count, which a resumed run carries on.
+# guards.sh says what each asserts.
+foreach(mode wall_crossing left_domain resume_counts)
   add_test(NAME apps.sphrun.guard.${mode}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/guards.sh $<TARGET_FILE_DIR:sphrun> ${inputs}
                    ${work}/guard_${mode} ${mode})

@@ -10,7 +10,9 @@
 #   left_domain    sand running off a small floor out of the domain (inputs/small_floor.yaml):
 #                  exit 11 with particle id and position; with guards.action=warn the grains
 #                  are removed (exit 0, the count in the log at the frames and at the end), the
-#                  last frames hold fewer particles, and sphpost reads the frames.
+#                  last frames hold fewer particles, and sphpost reads the frames;
+#   resume_counts  both, with guards.action=warn, stopped part-way by --max-steps and
+#                  resumed: the resumed run ends with the same counts as the whole run.
 # SPDX-License-Identifier: Apache-2.0
 set -uo pipefail
 bin=$1 inputs=$2 work=$3 mode=$4
@@ -57,6 +59,26 @@ case $mode in
     ((counts >= 2)) || fail "frames.xdmf gives every frame the same particle count"
     "$bin/sphpost" "$work/frames" -o "$work/post" --no-plots -q >"$work/post.log" 2>&1 ||
       { cat "$work/post.log" >&2; fail "sphpost does not read frames with sand removed"; }
+    ;;
+  resume_counts)
+    # Stopped part-way (--max-steps, after the first grains were counted) and resumed, a run
+    # ends with the counts of the same run not stopped: the checkpoint carries them.
+    for input in "grain_in_floor 50" "small_floor 1900"; do
+      set -- $input
+      run "$1" --set guards.action=warn
+      expect_status 0
+      whole=$(grep -o "done with warnings: .*" "$work/err")
+      [[ -n $whole ]] || fail "$1: the whole run ends without counts"
+      rm -rf "$work/frames"
+      "$bin/sphrun" "$work/scene/scene.h5" -o "$work/frames" --threads 1 --max-steps "$2" -q \
+        2>"$work/err1" || fail "$1: the first part failed: $(head -c 400 "$work/err1")"
+      "$bin/sphrun" "$work/scene/scene.h5" -o "$work/frames" --threads 1 --resume -q \
+        2>"$work/err2" || fail "$1: the resumed part failed: $(head -c 400 "$work/err2")"
+      grep -q "resuming with the checkpoint's counts: guards" "$work/err2" ||
+        fail "$1: the checkpoint after $2 steps held no counts"
+      resumed=$(grep -o "done with warnings: .*" "$work/err2")
+      [[ $resumed == "$whole" ]] || fail "$1: resumed, the run ends with '$resumed'; whole, with '$whole'"
+    done
     ;;
   *) fail "unknown mode" ;;
 esac

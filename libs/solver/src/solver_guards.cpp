@@ -5,8 +5,10 @@
 // wall-crossing, density-runaway) log the first few events, count all of them and go on.
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,8 +16,6 @@
 #include "scree/solver/guards.h"
 #include "scree/solver/kernels.h"
 #include "scree/solver/solver.h"
-
-#include <algorithm>
 
 namespace scree::solver {
 namespace {
@@ -157,6 +157,18 @@ void Solver::warnOnce(GuardKind kind, long count, const GuardError& first) {
     log::warn(std::string("further ") + guardName(kind) +
               " warnings are counted, not printed: the counts are logged with every frame and "
               "at the end");
+}
+
+void Solver::restoreGuardWarnings(const GuardWarnings& counts,
+                                  std::vector<std::int32_t> crossed_ids) {
+  if (counts.removed < 0 || counts.wall_crossings < 0 || counts.density < 0 ||
+      counts.wall_crossing_grains != static_cast<long>(crossed_ids.size()) ||
+      std::adjacent_find(crossed_ids.begin(), crossed_ids.end(),
+                         [](std::int32_t a, std::int32_t b) { return a >= b; }) !=
+          crossed_ids.end())
+    throw std::invalid_argument("guard counts that no run can have counted");
+  warnings_ = counts;
+  crossed_ids_ = std::move(crossed_ids);
 }
 
 void Solver::checkGuards() {

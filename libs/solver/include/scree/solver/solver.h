@@ -59,6 +59,11 @@ class Solver {
   // then shrinks) and counts what it found in guardWarnings().
   void checkGuards();
   const GuardWarnings& guardWarnings() const { return warnings_; }
+  // The ids of the grains counted in guardWarnings().wall_crossing_grains, ascending.
+  const std::vector<std::int32_t>& crossedGrainIds() const { return crossed_ids_; }
+  // A resumed run goes on counting from what the run had counted at its checkpoint. Throws
+  // std::invalid_argument unless the ids are ascending, distinct and as many as the grains.
+  void restoreGuardWarnings(const GuardWarnings& counts, std::vector<std::int32_t> crossed_ids);
   const RunParameters& params() const { return params_; }
   // The next step sorts the particles and rebuilds the neighbour lists, as the first step of
   // a new Solver does. sphrun calls it after each checkpoint, so that a run resumed from that
