@@ -148,18 +148,20 @@ void Solver::sortParticles() {
 
 // sigma/rho^2 of each particle with sigma = -P I + S (sand, S already on the yield surface)
 // or -max(P, 0) I (walls: dynamic boundary particles carry pressure only and never pull).
+// The equation of state P = K (rho/rho0 - 1), cut at the yield surface's tension limit for
+// sand; a wall carries pressure only (the dynamic boundary of Crespo et al. 2007), never tension.
+double Solver::pressureOf(double rho, bool sand) const {
+  const double p = params_.bulk_modulus * (rho / params_.material.density - 1.0);
+  return sand ? std::max(p, yield_.tensionCutoffPressure()) : std::max(p, 0.0);
+}
+
 void Solver::prepareStress(const State& s) {
-  const double rho0 = params_.material.density;
-  const double K = params_.bulk_modulus;
-  const double cutoff = yield_.tensionCutoffPressure();
   const auto na = static_cast<std::int64_t>(active_.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t a = 0; a < na; ++a) {
     const std::int64_t i = active_[static_cast<std::size_t>(a)];
     const double rho = s.rho[i];
-    const double p = K * (rho / rho0 - 1.0);
-    // A wall carries pressure only (the dynamic boundary of Crespo et al. 2007), never tension.
-    pressure_[i] = kind_[i] == kSand ? std::max(p, cutoff) : std::max(p, 0.0);
+    pressure_[i] = pressureOf(rho, kind_[i] == kSand);
     inv_rho2_[i] = 1.0 / (rho * rho);
   }
 }
@@ -320,11 +322,7 @@ void Solver::updateDerivedFields() {
   const auto rho = particles_.f64(field::kDensity);
   auto p = particles_.f64(field::kPressure);
   const auto kind = particles_.i32(field::kKind);
-  const double rho0 = params_.material.density, K = params_.bulk_modulus;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
-    const double eos = K * (rho[i] / rho0 - 1.0);
-    p[i] = kind[i] == kSand ? std::max(eos, yield_.tensionCutoffPressure()) : std::max(eos, 0.0);
-  }
+  for (std::size_t i = 0; i < particles_.size(); ++i) p[i] = pressureOf(rho[i], kind[i] == kSand);
 }
 
 }  // namespace scree::solver

@@ -166,7 +166,7 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
         if (!summation_) drho[j] += mi * vdotg;
         // A wall's sigma/rho^2 is its pressure's alone: -p/rho^2 I.
         const double Aw = -pressure[j] * inv_rho2[j];
-        double Aij[6] = {Ai[0] + Aw, Ai[1] + Aw, Ai[2] + Aw, Ai[3] + 0.0, Ai[4] + 0.0, Ai[5] + 0.0};
+        double Aij[6] = {Ai[0] + Aw, Ai[1] + Aw, Ai[2] + Aw, Ai[3], Ai[4], Ai[5]};
         if (no_slip) {
           // v_wall = -v_i mirrored across the wall, so v_ij = 2 v_i (wall at rest).
           sum.velocityGradient(mj / rhoj, 2.0 * dvx, 2.0 * dvy, 2.0 * dvz, gx, gy, gz);

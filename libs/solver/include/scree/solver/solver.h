@@ -113,8 +113,9 @@ class Solver {
   int wallBehind(std::int64_t i) const;
   void warnOnce(GuardKind kind, long count, const GuardError& first);
   void removeOutside();
-  void resizeScratch();                // to particles_.size()
-  void prepareStress(const State& s);  // pressure_ and inv_rho2_
+  void resizeScratch();                            // to particles_.size()
+  void prepareStress(const State& s);              // pressure_ and inv_rho2_
+  double pressureOf(double rho, bool sand) const;  // equation of state, cut
   double stableTimeStep(const State& s, const Derivatives& d);
   double applyReturnMap(double rho, Sym6& dev) const;  // returns the density after it
 
