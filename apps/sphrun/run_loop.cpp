@@ -133,13 +133,23 @@ SavedState decodeState(const std::vector<double>& s, const std::string& file,
   return out;
 }
 
-// One line with what the guards found where guards.action: warn let the run go on.
-std::string warningCounts(const solver::GuardWarnings& w) {
-  return "guards (action: warn) so far: " + std::to_string(w.removed) +
-         " particles removed (left-domain), " + std::to_string(w.wall_crossing_grains) +
-         " grains found behind a wall (" + std::to_string(w.wall_crossings) +
-         " detections, one per grain per check), " + std::to_string(w.density) +
-         " particle-steps outside the density band";
+// What the guards found where guards.action: warn let the run go on. With domain.outflow:
+// remove, the sand removed left through the open boundary: counted apart, not a warning.
+long warningTotal(const solver::GuardWarnings& w, bool outflow) {
+  return w.total() - (outflow ? w.removed : 0);
+}
+std::string outflowCount(const solver::GuardWarnings& w) {
+  return std::to_string(w.removed) +
+         " sand particles have left the domain box (domain.outflow: "
+         "remove)";
+}
+std::string warningCounts(const solver::GuardWarnings& w, bool outflow) {
+  return "guards (action: warn) so far: " +
+         (outflow ? std::string()
+                  : std::to_string(w.removed) + " particles removed (left-domain), ") +
+         std::to_string(w.wall_crossing_grains) + " grains found behind a wall (" +
+         std::to_string(w.wall_crossings) + " detections, one per grain per check), " +
+         std::to_string(w.density) + " particle-steps outside the density band";
 }
 
 std::string formatDuration(double s) {
@@ -159,6 +169,7 @@ std::string formatDuration(double s) {
 int run(const RunOptions& opt) {
   io::Scene scene = io::readScene(opt.scene_path);
   RunParameters& params = scene.params;
+  const bool outflow = params.domain_outflow == "remove";
   ParticleSet& particles = scene.particles;
   io::ensureWritableFolder(opt.out_dir);
   FrameWriter frames(opt.out_dir, params);
@@ -215,7 +226,8 @@ int run(const RunOptions& opt) {
                       "run without --resume to start over");
   }
   if (restored_warnings.total() > 0)
-    log::warn("resuming with the checkpoint's counts: " + warningCounts(restored_warnings));
+    log::warn("resuming with the checkpoint's counts: " +
+              warningCounts(restored_warnings, outflow));
 
   auto writeCheckpoint = [&] {
     io::Checkpoint cp;
@@ -231,16 +243,22 @@ int run(const RunOptions& opt) {
     // A run resumed from here starts with fresh neighbour lists: so does this one.
     solver.rebuildListsNextStep();
   };
-  long warnings_logged = restored_warnings.total();
+  long warnings_logged = warningTotal(restored_warnings, outflow);
+  long outflow_logged = outflow ? restored_warnings.removed : 0;
   auto writeFrame = [&] {
     solver.updateDerivedFields();
     frames.write({next_index, solver.time(), solver.stepCount()}, particles);
     ++next_index;
-    if (solver.guardWarnings().total() != warnings_logged) {
-      warnings_logged = solver.guardWarnings().total();
+    const solver::GuardWarnings& w = solver.guardWarnings();
+    if (warningTotal(w, outflow) != warnings_logged) {
+      warnings_logged = warningTotal(w, outflow);
       log::endProgress();
-      log::warn(warningCounts(solver.guardWarnings()) +
-                " (at t = " + std::to_string(solver.time()) + " s)");
+      log::warn(warningCounts(w, outflow) + " (at t = " + std::to_string(solver.time()) + " s)");
+    }
+    if (outflow && w.removed != outflow_logged) {
+      outflow_logged = w.removed;
+      log::endProgress();
+      log::info(outflowCount(w) + " (at t = " + std::to_string(solver.time()) + " s)");
     }
   };
 
@@ -306,8 +324,10 @@ int run(const RunOptions& opt) {
   log::info("done: t = " + std::to_string(solver.time()) + " s in " +
             std::to_string(solver.stepCount()) + " steps, " + std::to_string(next_index) +
             " frames, wall " + formatDuration(wall) + ", " + rate + " particle-steps/s");
-  if (solver.guardWarnings().total() > 0)
-    log::warn("done with warnings: " + warningCounts(solver.guardWarnings()));
+  if (outflow && solver.guardWarnings().removed > 0)
+    log::info(outflowCount(solver.guardWarnings()));
+  if (warningTotal(solver.guardWarnings(), outflow) > 0)
+    log::warn("done with warnings: " + warningCounts(solver.guardWarnings(), outflow));
   return 0;
 }
 

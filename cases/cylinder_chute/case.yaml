@@ -72,14 +72,15 @@ walls:
     units: m                                       # x = 0.40 m (300 mm below the gate), y = 0;
                                                    # 60 mm high; closed: layers inside
 
-# Sand runs off the open end of the chute (x = 0.60 m) and falls freely (in this frame, along
-# +x and -z). The box must hold it until the end time, or the particle guard stops the run:
-# with min z = -1.1 m (before 2026-12-14) the run at E 1.5 MPa stopped at t = 0.597 s on a
-# grain that had fallen 1.1 m below the chute. A grain leaving the end at 4 m/s at t = 0.3 s is
-# at x = 3.0 m, z = -0.8 m by 0.75 s; a slow one leaving at 0.15 s falls to z = -1.4 m.
+# Sand runs off the open end of the chute (x = 0.60 m) and, past it, cannot reach the flow
+# round the cylinder again: the box ends 40 mm past the chute's end and is an open boundary
+# (outflow: remove), so the sand that left costs nothing and cannot set the time step as it
+# falls. (Before 2026-12-14 the box held the falling sand, down to z = -1.1 m: a run at E
+# 1.5 MPa stopped at t = 0.597 s on a grain that had fallen out of it.)
 domain:
-  min: -0.05 -0.25 -2.0 m
-  max: 3.5 0.25 0.3 m
+  min: -0.05 -0.25 -0.05 m
+  max: 0.64 0.25 0.3 m
+  outflow: remove
 
 # How sphpost measures this scene: the front along the chute from the hopper's back wall, the
 # cylinder as the obstacle, lengths also in D = 30 mm (speeds in sqrt(gD), times in sqrt(D/g)

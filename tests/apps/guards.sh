@@ -10,7 +10,9 @@
 #   left_domain    sand running off a small floor out of the domain (inputs/small_floor.yaml):
 #                  exit 11 with particle id and position; with guards.action=warn the grains
 #                  are removed (exit 0, the count in the log at the frames and at the end), the
-#                  last frames hold fewer particles, and sphpost reads the frames;
+#                  last frames hold fewer particles, and sphpost reads the frames; with
+#                  domain.outflow=remove instead the run ends with no warning, and sphpost's
+#                  total sand mass is the released mass with the removed part reported;
 #   resume_counts  both, with guards.action=warn, stopped part-way by --max-steps and
 #                  resumed: the resumed run ends with the same counts as the whole run.
 # SPDX-License-Identifier: Apache-2.0
@@ -59,6 +61,21 @@ case $mode in
     ((counts >= 2)) || fail "frames.xdmf gives every frame the same particle count"
     "$bin/sphpost" "$work/frames" -o "$work/post" --no-plots -q >"$work/post.log" 2>&1 ||
       { cat "$work/post.log" >&2; fail "sphpost does not read frames with sand removed"; }
+    # domain.outflow: remove, with guards.action stop: the box is an open boundary, so the run
+    # finishes with no warning, and sphpost keeps the sand released as the total.
+    run small_floor --set domain.outflow=remove
+    expect_status 0
+    grep -q "warn" "$work/err" && fail "an outflow is not a warning: $(head -c 400 "$work/err")"
+    counts=$(grep -o 'Dimensions="[0-9]* 3"' "$work/frames/frames.xdmf" | sort -u | wc -l)
+    ((counts >= 2)) || fail "with outflow: remove, no frame holds fewer particles"
+    "$bin/sphpost" "$work/frames" -o "$work/post" --no-plots -q >"$work/post.log" 2>&1 ||
+      { cat "$work/post.log" >&2; fail "sphpost does not read frames after an outflow"; }
+    /usr/bin/python3 - "$work/post/report.json" <<'PY' || fail "report.json: sand mass after an outflow"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["sand_mass_removed_kg"] > 0, r["sand_mass_removed_kg"]
+assert r["sand_mass_removed_kg"] < r["total_sand_mass_kg"], r
+PY
     ;;
   resume_counts)
     # Stopped part-way (--max-steps, after the first grains were counted) and resumed, a run

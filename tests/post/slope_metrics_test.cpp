@@ -238,6 +238,32 @@ TEST(SlopeFlow, RegionMassesAndEfficiency) {
   EXPECT_TRUE(std::isnan(other.efficiency_percent));
 }
 
+// Sand that left the domain box (domain.outflow: remove) is missing from the last frame but
+// was released: the efficiency's denominator is the first frame's sand mass.
+TEST(SlopeFlow, SandThatLeftTheDomainStaysInTheReleasedMass) {
+  const SlopeSheet g;
+  const RunParameters p = slopeParams(g.dp, kPost);
+  SlopeFlowAnalysis a(readSlopeSetup(p));
+  const ParticleSet full = makeSlopeSet(g);
+  ParticleSet last = full;
+  std::vector<std::uint32_t> kept;
+  const auto x = last.f64(field::kPosition, 0);
+  const auto kind = last.i32(field::kKind);
+  for (std::uint32_t i = 0; i < last.size(); ++i)
+    if (kind[i] != kSand || x[i] < 0.35) kept.push_back(i);
+  last.keep(kept);
+  const std::size_t gone = full.size() - last.size();
+  ASSERT_EQ(gone, static_cast<std::size_t>(g.sandIn(70, 80)));
+  a.addFrame(0.0, p, full, "f0");
+  a.addFrame(0.7, p, last, "f1");
+  const SlopeFlowResult r = a.finish();
+  const double released = g.sandIn(0, 80) * g.mass;
+  EXPECT_NEAR(r.total_mass, released, 1e-12);
+  EXPECT_NEAR(r.removed_mass, static_cast<double>(gone) * g.mass, 1e-12);
+  const double a1 = g.sandIn(0, 40) * g.mass, a2 = g.sandIn(40, 60) * g.mass;
+  EXPECT_NEAR(r.efficiency_percent, (a1 + a2) / released * 100, 1e-9);
+}
+
 TEST(SlopeFlow, VacuumBehindTheBlockIsTheHole) {
   const SlopeSheet g;
   const SlopeFlowResult r = analyse(g, kPost);
@@ -257,11 +283,52 @@ TEST(SlopeFlow, VacuumBehindTheBlockIsTheHole) {
   EXPECT_EQ(o.series[0].vacuum.regions, 0);
 }
 
-TEST(SlopeFlow, AHoleOpenToTheEndOrInsideTheObstacleIsNoVacuum) {
+TEST(SlopeFlow, AWakeOpenToTheFrontIsAnOpenVacuum) {
   SlopeSheet g;
-  g.hole_n = 40 - g.block_n;  // the hole runs out of the sheet's end: not surrounded by flow
-  EXPECT_EQ(analyse(g, kPost).obstacles[0].series.back().vacuum.regions, 0);
-  // A hollow obstacle: its inside touches no sand.
+  g.hole_n = 40 - g.block_n;  // the hole runs out of the sheet's end, at x = 0.4 m
+  const Vacuum v = analyse(g, kPost).obstacles[0].series.back().vacuum;
+  EXPECT_EQ(v.regions, 1);
+  EXPECT_TRUE(v.open);
+  EXPECT_NEAR(v.area, 0.02 * 0.18, 1e-12);  // block wide, from its rear (0.22 m) to the end
+  EXPECT_NEAR(v.length, 0.18, 1e-12);
+  // The closed hole of the default sheet is not open.
+  EXPECT_FALSE(analyse(SlopeSheet{}, kPost).obstacles[0].series.back().vacuum.open);
+}
+
+TEST(SlopeFlow, HolesInTheFlowBesideTheWakeDoNotOpenIt) {
+  // A map of 10 x 9 cells of sand, the obstacle in cells (1..2, 4), its wake the column 4 of
+  // rows 3..5 (closed by sand in row 6), and row 5 empty from the wake to the map's edge.
+  HeightMap m;
+  m.cell = 1;
+  m.ni = 10;
+  m.nj = 9;
+  m.height.assign(90, 0);
+  m.sand.assign(90, 1);
+  m.wall.assign(90, -1);
+  for (std::size_t i = 1; i <= 2; ++i) m.sand[m.at(i, 4)] = 0, m.wall[m.at(i, 4)] = 5;
+  for (std::size_t i = 3; i <= 5; ++i) m.sand[m.at(i, 4)] = 0;
+  for (std::size_t j = 0; j <= 3; ++j) m.sand[m.at(5, j)] = 0;  // row 5 empty to the edge
+  Footprint fp;
+  fp.found = true;
+  fp.s_front = 1;
+  fp.s_rear = 3;
+  fp.t_min = 4;
+  fp.t_max = 5;
+  // Rows 3 and 4 count; row 5's run reaches the edge: the wake ends there, open.
+  Vacuum v = vacuum(m, 5, fp);
+  EXPECT_NEAR(v.area, 2.0, 1e-12);
+  EXPECT_NEAR(v.length, 2.0, 1e-12);
+  EXPECT_TRUE(v.open);
+  // With sand at the edge of row 5 the run is bounded: three rows, closed by row 6.
+  m.sand[m.at(5, 0)] = 1;
+  v = vacuum(m, 5, fp);
+  EXPECT_NEAR(v.area, 2.0 + 4.0, 1e-12);  // row 5's run: cells 1..4
+  EXPECT_NEAR(v.length, 3.0, 1e-12);
+  EXPECT_FALSE(v.open);
+}
+
+TEST(SlopeFlow, TheInsideOfAHollowObstacleIsNoVacuum) {
+  // A hollow obstacle: its inside lies within its footprint, not in its lee.
   HeightMap m;
   m.cell = 1;
   m.ni = m.nj = 7;

@@ -235,6 +235,26 @@ TEST(Guards, WarnRemovesAGrainThatLeftTheDomain) {
   EXPECT_EQ(s.f64(field::kPressure).size(), s.size());
 }
 
+// domain.outflow: remove makes the box an open boundary under guards.action: stop: the grain
+// that left is removed at the next sort (no guard trips, none is counted as a warning but the
+// removal), and the grains inside run on.
+TEST(Guards, OutflowRemovesAGrainThatLeftTheDomainWithoutAGuard) {
+  ParticleSet s = floorScene();
+  const std::size_t before = s.size() + 1;
+  add(s, 0.05, 0.05, 0.1999, kSand);
+  s.f64(field::kVelocity, 2)[s.size() - 1] = 1.0;  // leaves through the top in a few steps
+  const std::int32_t leaving = s.i32(field::kId)[s.size() - 1];
+  RunParameters p = parameters("stop");
+  p.domain_outflow = "remove";
+  Solver solver(p, s);
+  for (int k = 0; k < 60; ++k) EXPECT_NO_THROW(solver.step());
+  EXPECT_EQ(solver.guardWarnings().removed, 1);
+  EXPECT_EQ(solver.guardWarnings().wall_crossings + solver.guardWarnings().density, 0);
+  EXPECT_EQ(s.size(), before - 1);
+  for (const std::int32_t id : s.i32(field::kId)) EXPECT_NE(id, leaving);
+  for (const double z : s.f64(field::kPosition, 2)) EXPECT_LE(z, p.domain_max[2]);
+}
+
 TEST(Guards, NotFiniteStopsEvenWhenWarning) {
   ParticleSet s = floorScene();
   s.f64(field::kVelocity, 0)[s.size() - 1] = std::numeric_limits<double>::quiet_NaN();

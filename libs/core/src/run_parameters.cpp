@@ -41,9 +41,10 @@ RunParameters parseRunParameters(const ConfigNode& root) {
     p.pressure_model = pr->choice("model", {"lithostatic", "elastic", "mach"}, p.pressure_model);
     if (p.pressure_model == "mach") {
       if (!pr->has("speed"))
-        pr->fail("model", "model 'mach' needs 'speed': the flow's expected top speed (e.g. "
-                          "'speed: 3.5 m/s'); K = rho0 (speed / mach)^2 with mach 0.1 unless "
-                          "given");
+        pr->fail("model",
+                 "model 'mach' needs 'speed': the flow's expected top speed (e.g. "
+                 "'speed: 3.5 m/s'); K = rho0 (speed / mach)^2 with mach 0.1 unless "
+                 "given");
       p.pressure_speed = pr->quantity("speed", dim::kSpeed, Bounds::positive());
       p.pressure_mach = pr->number("mach", p.pressure_mach, Bounds::closed(0.01, 1.0));
     }
@@ -163,6 +164,7 @@ std::string toJson(const RunParameters& p) {
       {"gravity", p.gravity},
       {"domain_min", p.domain_min},
       {"domain_max", p.domain_max},
+      {"domain_outflow", p.domain_outflow},
       {"density_band", p.density_band},
       {"min_time_step", p.min_time_step},
       {"rest_speed", p.rest_speed},
@@ -214,6 +216,10 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
     p.gravity = j.at("gravity");
     p.domain_min = j.at("domain_min");
     p.domain_max = j.at("domain_max");
+    p.domain_outflow = j.value("domain_outflow", std::string("guard"));
+    if (p.domain_outflow != "guard" && p.domain_outflow != "remove")
+      throw FormatError(file, "run parameters: domain_outflow '" + p.domain_outflow +
+                                  "' is neither 'guard' nor 'remove'");
     p.density_band = j.at("density_band");
     p.min_time_step = j.at("min_time_step");
     p.rest_speed = j.at("rest_speed");

@@ -311,6 +311,7 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
   if (auto d = root.optionalChild("domain")) {
     params.domain_min = d->vector3("min", dim::kLength);
     params.domain_max = d->vector3("max", dim::kLength);
+    params.domain_outflow = d->choice("outflow", {"guard", "remove"}, params.domain_outflow);
     for (int a = 0; a < 3; ++a)
       if (!(params.domain_max[a] > params.domain_min[a]))
         d->fail("max", "the domain's max must exceed its min on every axis");

@@ -22,55 +22,39 @@ Footprint footprint(const std::vector<SlopePoint>& obstacle, double dp) {
   return f;
 }
 
+// Row by row down the lee (kVacuumDefinition): an open wake, reaching the front, is a vacuum
+// as much as the closed triangle behind a cylinder, and holes in the flow away from the wake
+// (a coarse or thinning stream) cannot join it to the map's edge.
 Vacuum vacuum(const HeightMap& m, int wall, const Footprint& fp) {
+  (void)wall;  // every listed obstacle's cells bound the wake alike
   Vacuum v;
-  if (!fp.found || m.ni == 0) return v;
+  if (!fp.found || m.ni == 0 || m.nj == 0) return v;
   const auto empty = [&](std::size_t k) { return m.sand[k] == 0 && m.wall[k] < 0; };
-  std::vector<int> label(m.ni * m.nj, -1);
-  std::vector<std::size_t> stack, cells;
-  const double centre = 0.5 * (fp.s_front + fp.s_rear);
-  int next = 0;
-  for (std::size_t start = 0; start < label.size(); ++start) {
-    if (!empty(start) || label[start] >= 0) continue;
-    // Flood one 4-connected empty region.
-    cells.clear();
-    stack.assign(1, start);
-    label[start] = next;
-    bool open = false, touches_sand = false, touches_obstacle = false;
-    while (!stack.empty()) {
-      const std::size_t k = stack.back();
-      stack.pop_back();
-      cells.push_back(k);
-      const std::size_t i = k / m.nj, j = k % m.nj;
-      if (i == 0 || j == 0 || i + 1 == m.ni || j + 1 == m.nj) open = true;
-      const auto visit = [&](std::size_t n) {
-        if (m.sand[n] > 0) touches_sand = true;
-        if (m.wall[n] == wall) touches_obstacle = true;
-        if (empty(n) && label[n] < 0) {
-          label[n] = next;
-          stack.push_back(n);
-        }
-      };
-      if (i > 0) visit(k - m.nj);
-      if (i + 1 < m.ni) visit(k + m.nj);
-      if (j > 0) visit(k - 1);
-      if (j + 1 < m.nj) visit(k + 1);
+  const long jc = static_cast<long>(std::floor(0.5 * (fp.t_min + fp.t_max) / m.cell)) - m.j0;
+  if (jc < 0 || jc >= static_cast<long>(m.nj)) return v;
+  const auto j = static_cast<std::size_t>(jc);
+  std::size_t rows = 0;
+  for (std::size_t i = 0; i < m.ni; ++i) {
+    if (!(m.sCentre(i) > fp.s_rear)) continue;
+    const std::size_t k = m.at(i, j);
+    if (m.wall[k] >= 0) {
+      if (rows == 0) continue;  // a structure right behind it (the building behind a wedge)
+      break;                    // the next structure ends this wake
     }
-    ++next;
-    if (open || !touches_sand || !touches_obstacle) continue;
-    double mean_s = 0;
-    std::size_t lo = m.ni, hi = 0;
-    for (std::size_t k : cells) {
-      mean_s += m.sCentre(k / m.nj);
-      lo = std::min(lo, k / m.nj);
-      hi = std::max(hi, k / m.nj);
+    if (m.sand[k] > 0) break;  // the flow has closed behind the obstacle
+    std::size_t left = j, right = j;
+    while (left > 0 && empty(m.at(i, left - 1))) --left;
+    while (right + 1 < m.nj && empty(m.at(i, right + 1))) ++right;
+    if (left == 0 || right + 1 == m.nj) {  // no flow on one side: past the front
+      v.open = rows > 0;
+      break;
     }
-    mean_s /= static_cast<double>(cells.size());
-    if (!(mean_s > centre)) continue;
-    ++v.regions;
-    v.area += static_cast<double>(cells.size()) * m.cell * m.cell;
-    v.length = std::max(v.length, static_cast<double>(hi - lo + 1) * m.cell);
+    ++rows;
+    v.area += static_cast<double>(right - left + 1) * m.cell * m.cell;
+    if (i + 1 == m.ni) v.open = true;
   }
+  v.length = static_cast<double>(rows) * m.cell;
+  v.regions = rows > 0 ? 1 : 0;
   return v;
 }
 

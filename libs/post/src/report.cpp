@@ -71,6 +71,8 @@ std::string reportJson(const ColumnCollapseResult& r, const std::vector<std::str
   j["case_hash"] = r.case_hash;
   j["reference"] = lube2004::kCitation;
   j["particles_sand"] = r.particles_sand;
+  j["total_sand_mass_kg"] = r.total_mass;
+  j["sand_mass_removed_kg"] = r.removed_mass;
   j["frames"] = r.frames;
   j["first_frame_time_s"] = jsonNumber(r.front.empty() ? NAN : r.front.front().time);
   j["last_frame_time_s"] = jsonNumber(r.front.empty() ? NAN : r.front.back().time);

@@ -138,7 +138,7 @@ std::string obstaclesCsv(const SlopeFlowResult& r) {
   std::string s =
       "time_s,obstacle,vacuum_area_m2,vacuum_length_m,vacuum_regions,standoff_m,"
       "upstream_depth_m,upstream_speed_m_s,froude_number,force_x_N,force_y_N,force_z_N,"
-      "force_downslope_N,force_normal_N,peak_pressure_Pa\n";
+      "force_downslope_N,force_normal_N,peak_pressure_Pa,vacuum_open\n";
   const SlopeBasis& b = r.setup.basis;
   for (std::size_t f = 0; f < r.frames; ++f)
     for (const ObstacleResult& o : r.obstacles) {
@@ -153,7 +153,7 @@ std::string obstaclesCsv(const SlopeFlowResult& r) {
       for (int c = 0; c < 3; ++c) s += "," + num(force ? x.force[c] : nan);
       s += "," + num(force ? along(x.force, b.down) : nan) + "," +
            num(force ? along(x.force, b.normal) : nan) + "," +
-           num(r.has_pressure ? x.peak_pressure : nan) + "\n";
+           num(r.has_pressure ? x.peak_pressure : nan) + "," + (x.vacuum.open ? "1" : "0") + "\n";
     }
   return s;
 }
@@ -203,6 +203,7 @@ std::string slopeReportJson(const SlopeFlowResult& r, const std::vector<std::str
   j["across_direction"] = jvec(st.basis.across);
   j["slope_angle_deg"] = jnum(st.slope_angle * 180 / 3.14159265358979323846);
   j["total_sand_mass_kg"] = jnum(r.total_mass);
+  j["sand_mass_removed_kg"] = jnum(r.removed_mass);
   j["front_definition"] = kSlopeFrontDefinition;
   j["front_mass_fraction"] = kFrontMassFraction;
   j["moving_front_definition"] = kMovingFrontDefinition;
@@ -278,6 +279,7 @@ std::string slopeReportJson(const SlopeFlowResult& r, const std::vector<std::str
         {"vacuum_area_m2", x.vacuum.area},
         {"vacuum_length_m", x.vacuum.length},
         {"vacuum_regions", x.vacuum.regions},
+        {"vacuum_open", x.vacuum.open},
         {"shock_factor", st.shock_factor},
         {"standoff_m", jnum(standoff)},
         {"upstream_window_s_m", Json::array({x.upstream.window_start, x.upstream.window_end})},

@@ -211,8 +211,10 @@ double Solver::applyReturnMap(double rho, Sym6& dev) const {
 
 void Solver::step() {
   double t0 = now();
-  if (!lists_current_ || 2.0 * drift_ + kStepTravel * support_ > kListSkin * support_)
+  if (!lists_current_ || 2.0 * drift_ + kStepTravel * support_ > kListSkin * support_) {
+    if (outflow_pending_) removeOutside();
     sortParticles();
+  }
   double t1 = now();
   phases_.sort += t1 - t0;
 

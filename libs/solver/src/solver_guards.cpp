@@ -249,7 +249,16 @@ void Solver::checkGuards() {
     warnings_.density += dense_count;
     warnOnce(GuardKind::kDensityRunaway, dense_count, e);
   }
-  if (outside < n) {
+  if (outside < n && params_.domain_outflow == "remove") {
+    // An open boundary, not a fault: taken out at the next sort, which rebuilds the lists
+    // anyway (a removal now would force a rebuild every step while sand streams out).
+    if (!outflow_logged_)
+      log::info("sand leaves the domain box (first: particle " + std::to_string(ids[outside]) +
+                " at t = " + std::to_string(time_) +
+                " s); domain.outflow: remove takes it out of the run, counted in the log");
+    outflow_logged_ = true;
+    outflow_pending_ = true;
+  } else if (outside < n) {
     const GuardError e(GuardKind::kLeftDomain, step_, time_, ids[outside], at(outside),
                        "the particle left the domain box; enlarge `domain` in the case file or "
                        "check for a hole in the walls");
@@ -259,9 +268,11 @@ void Solver::checkGuards() {
   }
 }
 
-// guards.action: warn: sand that left the domain is removed from the run (its mass with it;
-// the count is in the log), so that it cannot fall for ever and stretch the cell grid.
+// guards.action: warn, or domain.outflow: remove: sand that left the domain is removed from
+// the run (its mass with it; the count is in the log), so that it cannot fall for ever and
+// stretch the cell grid.
 void Solver::removeOutside() {
+  outflow_pending_ = false;
   const auto n = particles_.size();
   const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
              z = particles_.f64(field::kPosition, 2);

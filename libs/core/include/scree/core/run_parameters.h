@@ -45,10 +45,10 @@ struct RunParameters {
   // pressure wave of sqrt(50 g H), 5.8 m/s for the stake rows' 0.07 m fill, against 3.5 m/s.
   std::string pressure_model = "lithostatic";
   double pressure_factor = 50;
-  double pressure_speed = 0;    // "mach": the flow's expected top speed, m/s
-  double pressure_mach = 0.1;   // "mach": speed over the pressure wave speed sqrt(K / rho0)
-  double max_height = 0;    // H_max of the fills, m (set by sphprep)
-  double bulk_modulus = 0;  // K, Pa, resolved from the above by resolveBulkModulus()
+  double pressure_speed = 0;   // "mach": the flow's expected top speed, m/s
+  double pressure_mach = 0.1;  // "mach": speed over the pressure wave speed sqrt(K / rho0)
+  double max_height = 0;       // H_max of the fills, m (set by sphprep)
+  double bulk_modulus = 0;     // K, Pa, resolved from the above by resolveBulkModulus()
 
   double viscosity_alpha = 0.1;  // Monaghan artificial viscosity
   double viscosity_beta = 0.0;
@@ -89,6 +89,11 @@ struct RunParameters {
 
   // Guards (SPEC/issue: stop with a diagnosis, never silently).
   std::array<double, 3> domain_min{0, 0, 0}, domain_max{0, 0, 0};  // set by sphprep
+  // What sand leaving the domain box is (domain.outflow): "guard" (the default), the
+  // left-domain guard, which stops the run unless guards.action is warn; "remove", an open
+  // boundary: sand that ran off the end of a chute is taken out of the run at the next sort,
+  // with no warning, and counted.
+  std::string domain_outflow = "guard";
   double density_band = 0.5;    // |rho/rho0 - 1| above this stops the run
   double min_time_step = 1e-9;  // s; a smaller stable step stops the run
   // What the guards that can let a run go on do when they trip (guards.action): "stop" (the

@@ -39,6 +39,8 @@ struct ColumnCollapseResult {
   std::string first_frame, last_frame;  // file paths
   std::size_t frames = 0;
   std::size_t particles_sand = 0;  // in the first frame
+  double total_mass = 0;           // sand released: the first frame's, kg
+  double removed_mass = 0;         // sand in the first frame and not in the last, kg
   double particle_spacing = 0;     // dp, m
   double gravity = 0;              // |g|, m/s^2
   double rest_speed = 0;           // m/s, from the run parameters
@@ -79,6 +81,7 @@ class ColumnCollapseAnalysis {
   InitialColumn initial_;
   double first_time_ = 0;
   std::size_t particles_sand_ = 0;
+  double released_mass_ = 0;
   std::vector<FrontSample> front_;
   SandPoints last_;
   std::string first_frame_, last_frame_;

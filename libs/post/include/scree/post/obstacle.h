@@ -11,12 +11,15 @@
 namespace scree::post {
 
 inline constexpr std::string_view kVacuumDefinition =
-    "height-map cells that hold no sand particle centre and no obstacle particle, joined "
-    "4-connected; a region counts when it does not reach the map's edge (it is surrounded by "
-    "flow and obstacles), borders at least one sand cell (not the obstacle's hollow inside), "
-    "borders the obstacle's footprint and its cells' mean downslope distance exceeds the "
-    "footprint's centre (the lee); area = cells x cell^2 summed over such regions; length = "
-    "the largest downslope extent of one region (its cells' edges)";
+    "the lee of the obstacle, row by row of the height map downslope from its footprint's "
+    "rear face, in the cell column of the footprint's centre line: rows whose centre cell is "
+    "an obstacle's (another structure right behind it) are skipped until the first row "
+    "counted; then each row whose centre cell holds no sand particle centre and no obstacle "
+    "particle adds the run of such empty cells across the slope through it, provided both "
+    "ends of the run meet sand or an obstacle; the wake ends at a row whose centre holds sand "
+    "(closed), an obstacle's cell, or a run that reaches the map's edge (no flow beside it: "
+    "open, still open at the flow's front); area = cells x cell^2; length = rows x cell; "
+    "vacuum_open = the wake ended open";
 inline constexpr std::string_view kStandoffDefinition =
     "footprint: the obstacle's particles projected on the slope, faces at +-dp/2; strip: "
     "height-map cells whose across-slope centre lies within the footprint's width; depth of a "
@@ -46,7 +49,8 @@ Footprint footprint(const std::vector<SlopePoint>& obstacle, double particle_spa
 struct Vacuum {
   double area = 0;    // m^2
   double length = 0;  // m, downslope
-  int regions = 0;
+  int regions = 0;    // 1 where a wake was found, else 0 (the report's vacuum_regions)
+  bool open = false;  // the wake reaches the flow's front instead of closing behind it
 };
 // The vacuum behind the obstacle of wall id `wall` on the map (kVacuumDefinition).
 Vacuum vacuum(const HeightMap& map, int wall, const Footprint& fp);

@@ -104,7 +104,10 @@ struct SlopeFlowResult {
   double stop_time = 0;
   bool front_settled = false;
   double final_max_speed = 0;
-  double total_mass = 0;  // sand, last frame, kg
+  // Sand released, the first frame's, kg: the efficiency's denominator even where sand left
+  // the domain box later (domain.outflow: remove, or guards.action: warn).
+  double total_mass = 0;
+  double removed_mass = 0;  // sand in the first frame and not in the last, kg
 
   HeightMap deposit;  // last frame
   double deposit_max_height = 0;
@@ -135,6 +138,7 @@ class SlopeFlowAnalysis {
   SlopeSetup setup_;
   RunParameters params_;
   std::size_t particles_sand_ = 0;
+  double released_mass_ = 0;  // sand, first frame, kg
   double first_time_ = 0;
   bool has_force_fields_ = false, has_pressure_ = false;
   std::string normals_source_;

@@ -156,6 +156,9 @@ class Solver {
   bool lists_current_ = false;  // grid and neighbour lists match the particles' order
   double drift_ = 0;  // the sum over steps since the lists were built of the largest travel, m
   GuardWarnings warnings_;
+  // domain.outflow: remove: sand is outside the box, to be removed at the next sort.
+  bool outflow_pending_ = false;
+  bool outflow_logged_ = false;
   std::vector<std::int32_t>
       crossed_ids_;  // sorted ids of the grains counted in wall_crossing_grains
   std::array<long, 5> warnings_printed_{};  // per GuardKind, from kNotFinite
