@@ -18,3 +18,7 @@ option(SCREE_NATIVE "Compile the solver for the build machine's CPU (-march=nati
 if(SCREE_NATIVE)
   target_compile_options(scree_solver PRIVATE -march=native)
 endif()
+# std::sqrt may set errno: without this, every pair's square root is guarded by a compare and
+# a branch to the library call for a negative argument, which never comes (r^2 >= 0). Nothing
+# in the solver reads errno.
+target_compile_options(scree_solver PRIVATE -fno-math-errno)

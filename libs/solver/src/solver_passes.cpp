@@ -8,7 +8,31 @@
 #include "scree/solver/pair_physics.h"
 #include "scree/solver/solver.h"
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace scree::solver {
+namespace {
+
+// 1/sqrt(r2), to about one ulp, without a square root or a division (the pair loop's two
+// slowest instructions, perf): AVX-512's 14-bit estimate refined by two Newton steps, each of
+// which squares the relative error (2^-14, 2^-28, below 2^-52). 0 for r2 = 0, where the
+// kernels need only r = 0. Built without AVX-512: the exact quotient.
+[[gnu::always_inline]] inline double inverseSqrt(double r2) {
+#if defined(__AVX512F__)
+  const __m128d x = _mm_set_sd(r2);
+  double y = _mm_cvtsd_f64(_mm_rsqrt14_sd(x, x));
+  const double half = 0.5 * r2;
+  y = y * (1.5 - half * y * y);
+  y = y * (1.5 - half * y * y);
+  return r2 > 0.0 ? y : 0.0;
+#else
+  return r2 > 0.0 ? 1.0 / std::sqrt(r2) : 0.0;
+#endif
+}
+
+}  // namespace
 namespace {
 
 // sigma/rho^2 = (s - p I)/rho^2 of particle i (xx yy zz xy yz zx), from its deviatoric stress s
@@ -27,7 +51,8 @@ Sym6 stressOverRho2(const double* const (&s)[6], std::uint32_t i, double p, doub
 // A sand particle owns its pairs with later sand and with walls and adds m W to both. A wall
 // starts from its sum over walls, which does not change between sorts (sumWallDensities).
 template <class Kernel>
-void Solver::sumDensity(const Kernel& kernel, const State& s) {
+void Solver::sumDensity(const Kernel& kernel_ref, const State& s) {
+  const Kernel kernel = kernel_ref;  // a local copy, as in evaluate: s.rho's stores cannot alias it
   const auto na = static_cast<std::int64_t>(active_.size());
   const double* mass = particles_.f64(field::kMass).data();
   const double r2max = support_ * support_;
@@ -89,8 +114,8 @@ void Solver::sumWallDensities(const Kernel& kernel) {
 // the velocity gradient -V (v_ij (x) g) with the other's volume. A wall takes only the
 // continuity term: it never moves.
 template <class Kernel>
-void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
-  if (summation_) sumDensity(kernel, s);
+void Solver::evaluate(const Kernel& kernel_ref, const State& s, Derivatives& d) {
+  if (summation_) sumDensity(kernel_ref, s);
   prepareStress(s);
   const auto na = static_cast<std::int64_t>(active_.size());
   const double* mass = particles_.f64(field::kMass).data();
@@ -123,6 +148,9 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
     neighbours_.forEachOwnerColoured([&](std::uint32_t a) {
       const std::uint32_t i = active_[a];
       if (kind_[i] != kSand) return;  // walls own no pair
+      // A local copy: the stores to the sums may alias the caller's kernel object, so reading
+      // its constants through the reference reloaded them at every pair (perf).
+      const Kernel kernel = kernel_ref;
       const double xi = s.x[i], yi = s.y[i], zi = s.z[i];
       const double vxi = s.vx[i], vyi = s.vy[i], vzi = s.vz[i];
       const double rhoi = s.rho[i], mi = mass[i], volume_i = mi / rhoi;
@@ -139,7 +167,8 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
         const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= r2max) continue;
-        const double F = kernel.gradFactor(std::sqrt(r2));
+        const double inv_r = inverseSqrt(r2), r = r2 * inv_r;
+        const double F = kernel.gradFactor(r, inv_r);
         const double gx = F * dx, gy = F * dy, gz = F * dz;
         const double dvx = vxi - s.vx[j], dvy = vyi - s.vy[j], dvz = vzi - s.vz[j];
         const double mj = mass[j], rhoj = s.rho[j];
@@ -155,7 +184,7 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
           const PairForce f(Aij, pi, gx, gy, gz);  // once, for both particles
           sum.ax += mj * f.x, sum.ay += mj * f.y, sum.az += mj * f.z;
           ax[j] -= mi * f.x, ay[j] -= mi * f.y, az[j] -= mi * f.z;
-          sum.velocityGradient(mj / rhoj, dvx, dvy, dvz, gx, gy, gz);
+          sum.velocityGradient(mj * rhoj * inv_rho2[j], dvx, dvy, dvz, gx, gy, gz);
           addVelocityGradient([&](int c) -> double& { return L[c][j]; }, volume_i, dvx, dvy, dvz,
                               gx, gy, gz);
           continue;
@@ -169,7 +198,8 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
         double Aij[6] = {Ai[0] + Aw, Ai[1] + Aw, Ai[2] + Aw, Ai[3], Ai[4], Ai[5]};
         if (no_slip) {
           // v_wall = -v_i mirrored across the wall, so v_ij = 2 v_i (wall at rest).
-          sum.velocityGradient(mj / rhoj, 2.0 * dvx, 2.0 * dvy, 2.0 * dvz, gx, gy, gz);
+          sum.velocityGradient(mj * rhoj * inv_rho2[j], 2.0 * dvx, 2.0 * dvy, 2.0 * dvz, gx, gy,
+                               gz);
           for (int c = 0; c < 6; ++c) Aij[c] += Si[c];
         }
         // pressure_only and coulomb walls are free-slip: they take no part in the velocity
@@ -177,7 +207,7 @@ void Solver::evaluate(const Kernel& kernel, const State& s, Derivatives& d) {
         // shear stress.
         if (coulomb_) {
           wall.momentum(mj, Aij, pi, gx, gy, gz);
-          const double w = kernel.value(std::sqrt(r2));
+          const double w = kernel.value(r);
           wnx += w * wall_nx[j];
           wny += w * wall_ny[j];
           wnz += w * wall_nz[j];

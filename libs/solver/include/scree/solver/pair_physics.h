@@ -12,8 +12,10 @@ struct ArtificialViscosity {
   double alpha, beta, epsilon, h, sound_speed;
   double operator()(double vdotx, double r2, double rho_i, double rho_j) const {
     if (vdotx >= 0.0) return 0.0;
-    const double phi = h * vdotx / (r2 + epsilon * h * h);
-    return (-alpha * sound_speed * phi + beta * phi * phi) / (0.5 * (rho_i + rho_j));
+    // phi = h v.x / D, D = r^2 + eps h^2; (-alpha c phi + beta phi^2) / rho_mean, written over
+    // one division (the pair loop's divisions are a good part of its cost).
+    const double D = r2 + epsilon * h * h, hv = h * vdotx;
+    return hv * (beta * hv - alpha * sound_speed * D) / (D * D * (0.5 * (rho_i + rho_j)));
   }
 };
 
@@ -29,9 +31,10 @@ struct PairForce {
 
 // The pair's velocity-gradient term -V (v_ij (x) g), row-major, added to L: particle i takes
 // it with V = V_j, and j with V = V_i (the sign flips of v_ji and g_ji cancel).
+// Inlined always: GCC kept it a call per pair (perf), which also kept the sums in memory.
 template <class L9>
-void addVelocityGradient(L9&& L, double volume, double vx, double vy, double vz, double gx,
-                         double gy, double gz) {
+[[gnu::always_inline]] inline void addVelocityGradient(L9&& L, double volume, double vx, double vy,
+                                                       double vz, double gx, double gy, double gz) {
   const double wx = -volume * vx, wy = -volume * vy, wz = -volume * vz;
   L(0) += wx * gx;
   L(1) += wx * gy;
@@ -61,8 +64,8 @@ struct PairSums {
     az += m_j * f.z;
   }
   // (v_ij given; v_j - v_i = -v_ij.) Sign checked by the rigid-rotation test.
-  void velocityGradient(double volume_j, double vx, double vy, double vz, double gx, double gy,
-                        double gz) {
+  [[gnu::always_inline]] void velocityGradient(double volume_j, double vx, double vy, double vz,
+                                               double gx, double gy, double gz) {
     addVelocityGradient([this](int c) -> double& { return L[c]; }, volume_j, vx, vy, vz, gx, gy,
                         gz);
   }
