@@ -83,10 +83,27 @@ walls:
     file: ../../geometry/wedge/building.stl  # block 0.12 x 0.08 x 0.05 m behind the wedge
     units: m                                 # (x 0.604 to 0.684 m); closed: layers inside
 
-# Sand runs off the open end of the plane (x = 1.20 m) and falls freely (along +x and -z in
-# this frame). The box holds it until the end time; the particle guard stops the run if any
-# leaves it: grow max x and lower min z for a longer run. (Sized for sand sliding off
-# without friction at 0.55 s, the earliest it can, then falling until 1.2 s.)
+# Sand runs off the open end of the plane (x = 1.20 m) and, past it, cannot reach the wedge
+# again: the box ends 40 mm past the plane's end and is an open boundary (outflow: remove), so
+# the sand that left costs nothing and cannot set the time step as it falls. (Before
+# 2026-12-14 the box held the falling sand until 1.2 s: x to 5.2 m, z down to -1.6 m.)
 domain:
-  min: -0.05 -0.5 -1.6 m
-  max: 5.2 0.5 0.3 m
+  min: -0.05 -0.5 -0.05 m
+  max: 1.24 0.5 0.3 m
+  outflow: remove
+
+# How sphpost measures this scene: the front along the plane from the tank's back wall, the
+# wedge and the building as obstacles, lengths also in L = 0.1 m (our scale, README.md), the study's
+# section across the slope at x = 5.6 L, at t = 10 sqrt(L/g) = 1.01 s and at 0.5 s, when the
+# flow covers the wedge (in our scene most of the sand has passed it by 1.0 s: README.md).
+post:
+  flow_direction: 1 0 0
+  slope_normal: 0 0 1
+  origin: 0 0 0 m
+  scaled_by: 0.1 m
+  obstacles: wedge building   # the building's lee is the wedge's: behind both
+  upstream_distance: 0.1 m    # the upstream window 0.2 to 0.1 m above the tip, on the plane
+  sections:
+    - {name: x5.6_t10, at: 0.56 m, time: 1.01 s}
+    - {name: x5.6_t0.5s, at: 0.56 m, time: 0.5 s}
+  snapshot_time: 0.5 s
