@@ -211,11 +211,14 @@ def draw_forces(plt, report, rows, path):
                             textcoords="offset points", xytext=(6, -12), fontsize=8)
     if forces:
         top.legend(fontsize=8)
-        top.set_ylabel("force estimate (N)")
+        top.set_ylabel("force (N)")
     else:
         top.text(0.5, 0.5, "force not computed: no wall normals\n(sphpost --scene-file)",
                  ha="center", va="center", transform=top.transAxes)
-    top.set_title(f"{case}: force on the obstacles (an upper bound, README)")
+    if report.get("force_source") == "pair_reactions":
+        top.set_title(f"{case}: force of the sand on the obstacles (pair reactions)")
+    else:
+        top.set_title(f"{case}: force on the obstacles (a pressure estimate, an upper bound)")
     top.grid(alpha=0.3)
     bottom.set_ylabel("peak pressure on the obstacle (Pa)")
     bottom.set_xlabel("time (s)")

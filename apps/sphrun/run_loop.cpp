@@ -216,6 +216,9 @@ int run(const RunOptions& opt) {
     log::info("resuming at t = " + std::to_string(cp.time) + " s, step " + std::to_string(cp.step));
   }
 
+  // Frames carry the force of the sand on each wall particle (sphpost's obstacle forces).
+  if (!particles.hasField(field::kWallForce))
+    particles.addField({std::string(field::kWallForce), FieldType::Float64, 3, "N", true, false});
   solver::Solver solver(params, particles);
   solver.setClock(start_time, start_step);
   try {

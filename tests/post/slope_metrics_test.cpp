@@ -380,6 +380,39 @@ TEST(SlopeFlow, ForceIsThePressureOnTheFaceTimesItsArea) {
   EXPECT_DOUBLE_EQ(x.peak_pressure, 1000);
 }
 
+// Frames with wall_force (sphrun's): the obstacle's force is the sum of its particles' field,
+// not the pressure estimate, whatever the pressure says.
+TEST(SlopeFlow, ForceIsTheSumOfTheWallForceFieldWhereFramesCarryIt) {
+  const SlopeSheet g;
+  const RunParameters p = slopeParams(g.dp, kPost);
+  SlopeFlowAnalysis a(readSlopeSetup(p));
+  ParticleSet set = makeSlopeSet(g);
+  set.addField({std::string(field::kWallForce), FieldType::Float64, 3, "N", true, false});
+  const auto kind = set.i32(field::kKind);
+  const auto wid = set.i32(field::kWallId);
+  int block = 0, floor = 0;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (kind[i] != kWall) continue;
+    // 0.01 N downslope and 0.002 N into the slope on each block particle; the floor's
+    // particles carry a force too, which the block's sum must not take.
+    const bool mine = wid[i] == 1;  // wall_names {"floor", "block"}
+    set.f64(field::kWallForce, 0)[i] = mine ? 0.01 : 5.0;
+    set.f64(field::kWallForce, 2)[i] = mine ? -0.002 : 5.0;
+    (mine ? block : floor) += 1;
+  }
+  ASSERT_GT(block, 0);
+  ASSERT_GT(floor, 0);
+  a.addFrame(0.0, p, set, "f0");
+  a.addFrame(0.7, p, set, "f1");
+  const SlopeFlowResult r = a.finish();
+  ASSERT_TRUE(r.force_from_pairs);
+  const ObstacleSample& x = r.obstacles[0].series.back();
+  EXPECT_NEAR(x.force[0], 0.01 * block, 1e-12);
+  EXPECT_NEAR(x.force[1], 0.0, 1e-12);
+  EXPECT_NEAR(x.force[2], -0.002 * block, 1e-12);
+  EXPECT_DOUBLE_EQ(x.peak_pressure, 1000);  // still from the pressure field
+}
+
 TEST(SlopeFlow, ATiltedFrameGivesTheSameMetrics) {
   // The same scene turned by 25 deg about y, its frame given by post: keys.
   const double tilt = 25 * kPi / 180;

@@ -126,21 +126,6 @@ TYPED_TEST(KernelTest, GradFactorTimesRIsTheDerivative) {
   EXPECT_TRUE(std::isfinite(k.gradFactor(0.0)));
 }
 
-// The pair loop's form, from r and 1/r, is the same function to rounding: 1/r given to 1 ulp
-// (the solver's inverse square root) moves it by a few ulps at most.
-TYPED_TEST(KernelTest, GradFactorFromRAndItsInverseMatches) {
-  const double h = 0.012;
-  const TypeParam k(h);
-  for (int i = 1; i <= 2100; ++i) {
-    const double r = i * 0.001 * h;  // 0 .. 2.1 h, branch points included
-    const double exact = k.gradFactor(r);
-    EXPECT_NEAR(k.gradFactor(r, 1.0 / r), exact, 8e-16 * std::abs(exact)) << "r/h = " << r / h;
-    const double off = (1.0 / r) * (1.0 + 2.3e-16);  // one ulp off
-    EXPECT_NEAR(k.gradFactor(r, off), exact, 8e-16 * std::abs(exact)) << "r/h = " << r / h;
-  }
-  EXPECT_EQ(k.gradFactor(0.0, 0.0), k.gradFactor(0.0));  // r^2 = 0: 1/r given as 0
-}
-
 TYPED_TEST(KernelTest, PartitionOfUnityOnLattice) {
   const double dp = 0.01;
   for (const double ratio : kRatios) {

@@ -275,6 +275,8 @@ struct ColumnResult {
   double k_ratio = 0;           // sigma_h / sigma_v in the interior at mid-depth
   double sigma_v_mid = 0, rho_g_d_mid = 0;
   double rms_speed = 0, max_speed = 0, rest_speed = 0;  // sand, m/s
+  double wall_force[3] = {0, 0, 0};  // sum of the frames' wall_force over the box, N
+  double weight = 0;                 // of the sand, N
 };
 
 // A column of sand (w x w x hgt particles) in a box of two lattice layers of dynamic boundary
@@ -303,6 +305,7 @@ ColumnResult settleColumn(RunParameters p, int w, int hgt, int steps) {
   const double K = p.bulk_modulus, mu = p.material.shearModulus(), rho0 = p.material.density;
   const double cp = std::sqrt((K + 4.0 * mu / 3.0) / rho0);
   const double omega1 = cp * std::numbers::pi / (2.0 * H);  // fixed base, free top
+  set.addField({std::string(field::kWallForce), FieldType::Float64, 3, "N", true, false});
   Solver solver(p, set);
   const int ramp = steps * 2 / 5;
   for (int s = 0; s < steps; ++s) {
@@ -327,6 +330,10 @@ ColumnResult settleColumn(RunParameters p, int w, int hgt, int steps) {
   for (std::size_t i = 0; i < set.size(); ++i)
     if (set.i32(field::kKind)[i] == kSand) sand_mass += set.f64(field::kMass)[i];
   r.rms_speed = std::sqrt(2.0 * solver.lastStats().kinetic_energy / sand_mass);
+  solver.updateDerivedFields();
+  for (std::size_t i = 0; i < set.size(); ++i)
+    for (int c = 0; c < 3; ++c) r.wall_force[c] += set.f64(field::kWallForce, c)[i];
+  r.weight = sand_mass * g;
   r.max_speed = solver.lastStats().max_speed;
   // At rest: the acoustic stress rho0 c_p v_rms of what motion is left is below 1 % of the
   // lithostatic stress rho0 g H at the base. (The root mean square, not the maximum: a few
@@ -367,9 +374,11 @@ ColumnResult settleColumn(RunParameters p, int w, int hgt, int steps) {
   if (verbose())
     std::printf(
         "column (%d x %d x %d, %s): slope/(rho g) %.4f, K %.4f, sigma_v/(rho g d) at mid "
-        "depth %.4f, v_rms %.2e (rest below %.2e), v_max %.2e\n",
+        "depth %.4f, v_rms %.2e (rest below %.2e), v_max %.2e, wall force / weight "
+        "(%.2e, %.2e, %.5f)\n",
         w, w, hgt, p.material.model.c_str(), r.slope_over_rho_g, r.k_ratio,
-        r.sigma_v_mid / r.rho_g_d_mid, r.rms_speed, r.rest_speed, r.max_speed);
+        r.sigma_v_mid / r.rho_g_d_mid, r.rms_speed, r.rest_speed, r.max_speed,
+        r.wall_force[0] / r.weight, r.wall_force[1] / r.weight, r.wall_force[2] / r.weight);
   return r;
 }
 
@@ -389,6 +398,14 @@ TEST(SolverPhysics, ElasticColumnAtRestHasLithostaticStressAndK0) {
   EXPECT_NEAR(r.slope_over_rho_g, 1.0, 0.05);
   EXPECT_NEAR(r.sigma_v_mid / r.rho_g_d_mid, 1.0, 0.05);
   EXPECT_NEAR(r.k_ratio / (nu / (1 - nu)), 1.0, 0.10) << "K = " << r.k_ratio;
+  // At rest the box carries the sand's weight: the pair reactions on its particles (the
+  // frames' wall_force, sphpost's obstacle force) sum to M g downwards, sideways to nothing
+  // (the column is symmetric; 1e-3 of the weight). 2 %: the column still rings a little
+  // (v_rms just under the rest limit), which the last evaluation's forces see; measured
+  // 0.9913 (commit of this test).
+  EXPECT_NEAR(-r.wall_force[2] / r.weight, 1.0, 0.02);
+  EXPECT_NEAR(r.wall_force[0] / r.weight, 0.0, 1e-3);
+  EXPECT_NEAR(r.wall_force[1] / r.weight, 0.0, 1e-3);
 }
 
 // Plastic branch, surface drucker_prager_compression: phi 19.8 deg, nu 0.3, c = 0 gives

@@ -83,7 +83,7 @@ const Spec kSlope[] = {
 };
 
 const Spec kObstacle[] = {
-    {"peak force (upper bound)", "peak_force_N", "N"},
+    {"peak force (force_source says how)", "peak_force_N", "N"},
     {"peak impact pressure", "peak_pressure_Pa", "Pa"},
     {"vacuum area in the lee", "vacuum_area_m2", "m^2"},
     {"vacuum length", "vacuum_length_m", "m"},

@@ -85,7 +85,8 @@ void SlopeFlowAnalysis::addFrame(double time, const RunParameters& params,
     const bool normals = particles.hasField(field::kNormal) ||
                          (!scene_normals_.empty() && particles.hasField(field::kId));
     if (!normals) normals_source_.clear();
-    has_force_fields_ = has_pressure_ && normals;
+    has_wall_force_ = particles.hasField(field::kWallForce);
+    has_force_fields_ = has_wall_force_ || (has_pressure_ && normals);
     for (std::size_t k = 0; k < setup_.obstacles.size(); ++k)
       obstacles_.push_back({setup_.obstacles[k], setup_.obstacle_ids[k], {}, 0});
     for (const Section& s : setup_.sections) sections_.push_back({s, 0, {}});
@@ -125,10 +126,15 @@ void SlopeFlowAnalysis::addFrame(double time, const RunParameters& params,
       const auto k = static_cast<std::size_t>(it - setup_.obstacle_ids.begin());
       const Vec3 l = setup_.basis.local({px[i], py[i], pz[i]});
       walls.push_back({l[0], l[1], l[2], 0, 0, wid[i]});
+      if (has_wall_force_) {
+        if (!particles.hasField(field::kWallForce))
+          throw Error(where + ": the frame has no 'wall_force' field, which the first frame had");
+        for (int c = 0; c < 3; ++c) force[k][c] += particles.f64(field::kWallForce, c)[i];
+      }
       if (!has_pressure_) continue;
       const double p = particles.f64(field::kPressure)[i];
       peak[k] = std::max(peak[k], p);
-      if (!has_force_fields_ || !(p > 0)) continue;
+      if (has_wall_force_ || !has_force_fields_ || !(p > 0)) continue;
       Vec3 n{0, 0, 0};
       if (particles.hasField(field::kNormal)) {
         for (int c = 0; c < 3; ++c) n[c] = particles.f64(field::kNormal, c)[i];
@@ -231,7 +237,8 @@ SlopeFlowResult SlopeFlowAnalysis::finish() const {
   r.setup = setup_;
   r.has_force_fields = has_force_fields_;
   r.has_pressure = has_pressure_;
-  r.normals_source = has_force_fields_ ? normals_source_ : std::string();
+  r.normals_source = has_force_fields_ && !has_wall_force_ ? normals_source_ : std::string();
+  r.force_from_pairs = has_wall_force_;
   r.front = front_;
   r.runout = front_.back().front;
   std::vector<FrontSample> series;

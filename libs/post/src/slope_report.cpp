@@ -252,8 +252,12 @@ std::string slopeReportJson(const SlopeFlowResult& r, const std::vector<std::str
   j["vacuum_definition"] = kVacuumDefinition;
   j["standoff_definition"] = kStandoffDefinition;
   j["upstream_definition"] = kUpstreamDefinition;
+  j["force_source"] = r.force_from_pairs   ? Json("pair_reactions")
+                      : r.has_force_fields ? Json("pressure_estimate")
+                                           : Json(nullptr);
   j["force_definition"] =
-      r.has_force_fields
+      r.force_from_pairs ? std::string(kPairForceDefinition)
+      : r.has_force_fields
           ? std::string(kForceDefinition) + "; normals from the " + r.normals_source
           : std::string(
                 "not computed: the frames store no wall normals (or no pressure) and no "

@@ -100,6 +100,7 @@ Solver::State Solver::halfState() {
 }
 
 void Solver::sortParticles() {
+  derivatives_current_ = false;
   grid_.build(particles_.f64(field::kPosition, 0), particles_.f64(field::kPosition, 1),
               particles_.f64(field::kPosition, 2), cell_size_);
   particles_.permute(grid_.sortedOrder());
@@ -287,6 +288,7 @@ void Solver::step() {
   drift_ += std::sqrt(travel2);
   time_ += dt;
   ++step_;
+  derivatives_current_ = true;
   double t5 = now();
   phases_.integrate += t5 - t4;
   checkGuards();
@@ -316,6 +318,22 @@ void Solver::advanceVelocity(const Derivatives& d, std::int64_t i, double dt, do
 }
 
 void Solver::updateDerivedFields() {
+  if (particles_.hasField(field::kWallForce)) {
+    // Before the sort below, which would leave deriv_ in the old order.
+    const auto fx = particles_.f64(field::kWallForce, 0), fy = particles_.f64(field::kWallForce, 1),
+               fz = particles_.f64(field::kWallForce, 2);
+    std::fill(fx.begin(), fx.end(), 0.0);
+    std::fill(fy.begin(), fy.end(), 0.0);
+    std::fill(fz.begin(), fz.end(), 0.0);
+    const auto mass = particles_.f64(field::kMass);
+    if (derivatives_current_)
+      for (const std::uint32_t i : active_)
+        if (kind_[i] != kSand) {
+          fx[i] = mass[i] * deriv_.ax[i];
+          fy[i] = mass[i] * deriv_.ay[i];
+          fz[i] = mass[i] * deriv_.az[i];
+        }
+  }
   // Frames show the density of the positions they hold.
   if (summation_) {
     if (!lists_current_) sortParticles();  // idempotent: the next step's sort keeps this order

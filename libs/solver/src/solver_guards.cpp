@@ -273,6 +273,7 @@ void Solver::checkGuards() {
 // stretch the cell grid.
 void Solver::removeOutside() {
   outflow_pending_ = false;
+  derivatives_current_ = false;
   const auto n = particles_.size();
   const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
              z = particles_.f64(field::kPosition, 2);

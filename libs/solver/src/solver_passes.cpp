@@ -8,31 +8,7 @@
 #include "scree/solver/pair_physics.h"
 #include "scree/solver/solver.h"
 
-#if defined(__AVX512F__)
-#include <immintrin.h>
-#endif
-
 namespace scree::solver {
-namespace {
-
-// 1/sqrt(r2), to about one ulp, without a square root or a division (the pair loop's two
-// slowest instructions, perf): AVX-512's 14-bit estimate refined by two Newton steps, each of
-// which squares the relative error (2^-14, 2^-28, below 2^-52). 0 for r2 = 0, where the
-// kernels need only r = 0. Built without AVX-512: the exact quotient.
-[[gnu::always_inline]] inline double inverseSqrt(double r2) {
-#if defined(__AVX512F__)
-  const __m128d x = _mm_set_sd(r2);
-  double y = _mm_cvtsd_f64(_mm_rsqrt14_sd(x, x));
-  const double half = 0.5 * r2;
-  y = y * (1.5 - half * y * y);
-  y = y * (1.5 - half * y * y);
-  return r2 > 0.0 ? y : 0.0;
-#else
-  return r2 > 0.0 ? 1.0 / std::sqrt(r2) : 0.0;
-#endif
-}
-
-}  // namespace
 namespace {
 
 // sigma/rho^2 = (s - p I)/rho^2 of particle i (xx yy zz xy yz zx), from its deviatoric stress s
@@ -167,8 +143,8 @@ void Solver::evaluate(const Kernel& kernel_ref, const State& s, Derivatives& d) 
         const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
         const double r2 = dx * dx + dy * dy + dz * dz;
         if (r2 >= r2max) continue;
-        const double inv_r = inverseSqrt(r2), r = r2 * inv_r;
-        const double F = kernel.gradFactor(r, inv_r);
+        const double r = std::sqrt(r2);
+        const double F = kernel.gradFactor(r);
         const double gx = F * dx, gy = F * dy, gz = F * dz;
         const double dvx = vxi - s.vx[j], dvy = vyi - s.vy[j], dvz = vzi - s.vz[j];
         const double mj = mass[j], rhoj = s.rho[j];
@@ -205,14 +181,18 @@ void Solver::evaluate(const Kernel& kernel_ref, const State& s, Derivatives& d) 
         // pressure_only and coulomb walls are free-slip: they take no part in the velocity
         // gradient, else a sand particle sliding past resting wall particles would build
         // shear stress.
+        // The pair's momentum term on i from wall j; its reaction, -m_i m_j f, is the force on
+        // j (kept in the wall's ax, which nothing else uses: walls do not move).
+        const PairForce f(Aij, pi, gx, gy, gz);
+        ax[j] -= mi * f.x, ay[j] -= mi * f.y, az[j] -= mi * f.z;
         if (coulomb_) {
-          wall.momentum(mj, Aij, pi, gx, gy, gz);
+          wall.ax += mj * f.x, wall.ay += mj * f.y, wall.az += mj * f.z;
           const double w = kernel.value(r);
           wnx += w * wall_nx[j];
           wny += w * wall_ny[j];
           wnz += w * wall_nz[j];
         } else {
-          sum.momentum(mj, Aij, pi, gx, gy, gz);
+          sum.ax += mj * f.x, sum.ay += mj * f.y, sum.az += mj * f.z;
         }
       }
       if (coulomb_) {

@@ -73,6 +73,9 @@ inline constexpr std::string_view kWallId =
     "wall_id";  // index into the scene's wall names, -1 for sand
 inline constexpr std::string_view kNormal = "normal";  // outward wall normal (walls), zero for sand
 inline constexpr std::string_view kId = "id";          // original index, stable across sorting
+// N, walls: the force the sand's pairs put on the wall particle (frames only; sphrun adds it,
+// the solver fills it with the frame's other derived fields); zero for sand.
+inline constexpr std::string_view kWallForce = "wall_force";
 }  // namespace field
 
 enum ParticleKind : std::int32_t { kSand = 0, kWall = 1 };

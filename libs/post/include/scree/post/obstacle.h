@@ -32,6 +32,13 @@ inline constexpr std::string_view kUpstreamDefinition =
     "upstream depth h = mean height of the sand cells of the strip in the upstream window; "
     "speed u = mass-weighted mean speed of the sand particles in the window and strip; "
     "Fr = u / sqrt(|g| cos(theta) h), theta the slope angle";
+inline constexpr std::string_view kPairForceDefinition =
+    "F = sum over the obstacle's particles of the frames' wall_force: the reaction of every "
+    "pair term (pressure, stress, artificial viscosity) the sand takes from that wall particle "
+    "in the step's last evaluation, so F is minus the momentum the obstacle gives the sand "
+    "per unit time, friction included (with Coulomb walls, the pair terms before their split "
+    "into the normal push and the friction the solver applies); peak pressure = max p over "
+    "the obstacle's particles";
 inline constexpr std::string_view kForceDefinition =
     "estimate from the frames' wall pressure: F = - sum over the obstacle's particles with "
     "p > 0 of p dp^2 n (n the stored outward normal); every wall layer within the kernel "

@@ -98,6 +98,7 @@ struct SlopeFlowResult {
   bool has_force_fields = false;  // pressure in the frames, wall normals from them or the scene
   bool has_pressure = false;      // the frames carry pressure (peak pressure)
   std::string normals_source;     // "frames", "scene file PATH" or "" (no force)
+  bool force_from_pairs = false;  // the frames' wall_force (kPairForceDefinition) gave it
 
   std::vector<SlopeFrontSample> front;
   double runout = 0;  // m
@@ -140,7 +141,7 @@ class SlopeFlowAnalysis {
   std::size_t particles_sand_ = 0;
   double released_mass_ = 0;  // sand, first frame, kg
   double first_time_ = 0;
-  bool has_force_fields_ = false, has_pressure_ = false;
+  bool has_force_fields_ = false, has_pressure_ = false, has_wall_force_ = false;
   std::string normals_source_;
   std::unordered_map<std::int32_t, Vec3> scene_normals_;
   std::vector<SlopeFrontSample> front_;

@@ -46,18 +46,6 @@ class CubicSpline {
     }
     return 0.0;
   }
-  // The same from r and 1/r (the pair loop has both from one inverse square root): 1/q is
-  // h/r, so no division is left.
-  double gradFactor(double r, double inv_r) const {
-    const double q = r * inv_h_;
-    const double s = alpha_ * inv_h_ * inv_h_;
-    if (q < 1.0) return s * (-2.0 + 1.5 * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return -s * 0.5 * t * t * h_ * inv_r;
-    }
-    return 0.0;
-  }
 
  private:
   double h_, inv_h_, alpha_;
@@ -85,7 +73,6 @@ class WendlandC2 {
     const double t = 1.0 - 0.5 * q;
     return -5.0 * alpha_ * t * t * t * inv_h_ * inv_h_;
   }
-  double gradFactor(double r, double /*inv_r*/) const { return gradFactor(r); }
 
  private:
   double h_, inv_h_, alpha_;

@@ -52,7 +52,9 @@ class Solver {
   }
   const StepStats& lastStats() const { return stats_; }
   const PhaseSeconds& phaseSeconds() const { return phases_; }
-  // Writes the derived pressure field (for frames).
+  // Writes the derived fields for a frame: pressure, and, where the set has the field
+  // wall_force, the force the sand's pairs put on each wall particle in the last evaluation
+  // (zero for sand, walls far from it, and before the first step).
   void updateDerivedFields();
   // Checks the guards on the current state (also done after every step). With
   // guards.action: warn it may remove particles that left the domain (particles().size()
@@ -154,6 +156,7 @@ class Solver {
   StepStats stats_;
   PhaseSeconds phases_;
   bool lists_current_ = false;  // grid and neighbour lists match the particles' order
+  bool derivatives_current_ = false;  // deriv_ is the last evaluation's, in today's order
   double drift_ = 0;  // the sum over steps since the lists were built of the largest travel, m
   GuardWarnings warnings_;
   // domain.outflow: remove: sand is outside the box, to be removed at the next sort.
