@@ -218,7 +218,7 @@ def draw_forces(plt, report, rows, path):
     if report.get("force_source") == "pair_reactions":
         top.set_title(f"{case}: force of the sand on the obstacles (pair reactions)")
     else:
-        top.set_title(f"{case}: force on the obstacles (a pressure estimate, an upper bound)")
+        top.set_title(f"{case}: force on the obstacles (a pressure estimate, low at impact)")
     top.grid(alpha=0.3)
     bottom.set_ylabel("peak pressure on the obstacle (Pa)")
     bottom.set_xlabel("time (s)")

@@ -41,9 +41,10 @@ inline constexpr std::string_view kPairForceDefinition =
     "the obstacle's particles";
 inline constexpr std::string_view kForceDefinition =
     "estimate from the frames' wall pressure: F = - sum over the obstacle's particles with "
-    "p > 0 of p dp^2 n (n the stored outward normal); every wall layer within the kernel "
-    "support of sand carries pressure, so this is an upper bound (it counts more than one "
-    "layer); peak pressure = max p over the obstacle's particles";
+    "p > 0 of p dp^2 n (n the stored outward normal), for frames without wall_force; it "
+    "has no shear or viscous part and misses most of an impact, and a face that no sand "
+    "touches but whose layers lie near sand counts with its own normal; peak pressure = max "
+    "p over the obstacle's particles";
 
 struct Footprint {
   bool found = false;
