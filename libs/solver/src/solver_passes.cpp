@@ -88,7 +88,8 @@ void Solver::sumWallDensities(const Kernel& kernel) {
 // pair's terms to itself and to j: continuity m v_ij . g to both, the momentum term
 // m (A_i + A_j - Pi I) . g with opposite signs (the pair force is antisymmetric in i and j) and
 // the velocity gradient -V (v_ij (x) g) with the other's volume. A wall takes only the
-// continuity term: it never moves.
+// continuity term, as it never moves, and the reaction of the momentum term in its ax, which
+// updateDerivedFields turns into the frames' wall_force.
 template <class Kernel>
 void Solver::evaluate(const Kernel& kernel_ref, const State& s, Derivatives& d) {
   if (summation_) sumDensity(kernel_ref, s);
