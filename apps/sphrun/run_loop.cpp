@@ -140,8 +140,7 @@ long warningTotal(const solver::GuardWarnings& w, bool outflow) {
 }
 std::string outflowCount(const solver::GuardWarnings& w) {
   return std::to_string(w.removed) +
-         " sand particles have left the domain box (domain.outflow: "
-         "remove)";
+         " sand particles have left the domain box (domain.outflow: remove)";
 }
 std::string warningCounts(const solver::GuardWarnings& w, bool outflow) {
   return "guards (action: warn) so far: " +

@@ -315,13 +315,13 @@ TEST(SlopeFlow, HolesInTheFlowBesideTheWakeDoNotOpenIt) {
   fp.t_min = 4;
   fp.t_max = 5;
   // Rows 3 and 4 count; row 5's run reaches the edge: the wake ends there, open.
-  Vacuum v = vacuum(m, 5, fp);
+  Vacuum v = vacuum(m, fp);
   EXPECT_NEAR(v.area, 2.0, 1e-12);
   EXPECT_NEAR(v.length, 2.0, 1e-12);
   EXPECT_TRUE(v.open);
   // With sand at the edge of row 5 the run is bounded: three rows, closed by row 6.
   m.sand[m.at(5, 0)] = 1;
-  v = vacuum(m, 5, fp);
+  v = vacuum(m, fp);
   EXPECT_NEAR(v.area, 2.0 + 4.0, 1e-12);  // row 5's run: cells 1..4
   EXPECT_NEAR(v.length, 3.0, 1e-12);
   EXPECT_FALSE(v.open);
@@ -347,7 +347,7 @@ TEST(SlopeFlow, TheInsideOfAHollowObstacleIsNoVacuum) {
   fp.found = true;
   fp.s_front = 2;
   fp.s_rear = 4;
-  EXPECT_EQ(vacuum(m, 5, fp).regions, 0);
+  EXPECT_EQ(vacuum(m, fp).regions, 0);
 }
 
 TEST(SlopeFlow, BowShockStandOffAndUpstreamFroudeNumber) {

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "scree/core/error.h"
 #include "scree/post/lube2004.h"
@@ -24,7 +23,7 @@ void ColumnCollapseAnalysis::addFrame(double time, const RunParameters& params,
     first_time_ = time;
     first_frame_ = where;
     particles_sand_ = sand.size();
-    released_mass_ = std::accumulate(sand.mass.begin(), sand.mass.end(), 0.0);
+    released_mass_ = sand.totalMass();
     try {
       initial_ = measureInitialColumn(sand, params.particle_spacing);
     } catch (const Error& e) {
@@ -47,8 +46,7 @@ ColumnCollapseResult ColumnCollapseAnalysis::finish() const {
   r.frames = front_.size();
   r.particles_sand = particles_sand_;
   r.total_mass = released_mass_;
-  r.removed_mass =
-      std::max(0.0, released_mass_ - std::accumulate(last_.mass.begin(), last_.mass.end(), 0.0));
+  r.removed_mass = std::max(0.0, released_mass_ - last_.totalMass());
   r.particle_spacing = dp;
   const auto& g = params_.gravity;
   r.gravity = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);

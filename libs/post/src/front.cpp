@@ -18,7 +18,7 @@ double massPercentileRadius(const SandPoints& sand, const VerticalAxis& axis, do
   std::vector<std::size_t> order(r.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return r[a] < r[b]; });
-  const double total = std::accumulate(sand.mass.begin(), sand.mass.end(), 0.0);
+  const double total = sand.totalMass();
   if (!(total > 0)) throw Error("the sand has no mass: the front radius is undefined");
   // Relative slack, so 100 % is reached despite rounding in the running sum.
   const double target = fraction * total * (1 - 1e-12);

@@ -25,8 +25,7 @@ Footprint footprint(const std::vector<SlopePoint>& obstacle, double dp) {
 // Row by row down the lee (kVacuumDefinition): an open wake, reaching the front, is a vacuum
 // as much as the closed triangle behind a cylinder, and holes in the flow away from the wake
 // (a coarse or thinning stream) cannot join it to the map's edge.
-Vacuum vacuum(const HeightMap& m, int wall, const Footprint& fp) {
-  (void)wall;  // every listed obstacle's cells bound the wake alike
+Vacuum vacuum(const HeightMap& m, const Footprint& fp) {  // every obstacle's cells alike
   Vacuum v;
   if (!fp.found || m.ni == 0 || m.nj == 0) return v;
   const auto empty = [&](std::size_t k) { return m.sand[k] == 0 && m.wall[k] < 0; };

@@ -2,6 +2,7 @@
 #include "scree/post/sand.h"
 
 #include <cmath>
+#include <numeric>
 
 #include "scree/core/error.h"
 
@@ -21,6 +22,8 @@ void require(const ParticleSet& set, std::string_view name, FieldType type, int 
 }
 
 }  // namespace
+
+double SandPoints::totalMass() const { return std::accumulate(mass.begin(), mass.end(), 0.0); }
 
 SandPoints sandPoints(const ParticleSet& set, const std::string& where) {
   require(set, field::kPosition, FieldType::Float64, 3, where);

@@ -79,7 +79,7 @@ void SlopeFlowAnalysis::addFrame(double time, const RunParameters& params,
     params_ = params;
     first_time_ = time;
     particles_sand_ = sand.size();
-    released_mass_ = std::accumulate(sand.mass.begin(), sand.mass.end(), 0.0);
+    released_mass_ = sand.totalMass();
     has_pressure_ = particles.hasField(field::kPressure);
     if (particles.hasField(field::kNormal)) normals_source_ = "frames";
     const bool normals = particles.hasField(field::kNormal) ||
@@ -161,7 +161,7 @@ void SlopeFlowAnalysis::addFrame(double time, const RunParameters& params,
       ObstacleSample o;
       o.time = time;
       o.footprint = footprint(mine, dp);
-      o.vacuum = vacuum(map, obstacles_[k].wall, o.footprint);
+      o.vacuum = vacuum(map, o.footprint);
       o.upstream = upstreamFlow(map, local, o.footprint, setup_.upstream_distance,
                                 setup_.shock_factor, setup_.gravity, setup_.slope_angle);
       o.force = force[k];
@@ -249,8 +249,7 @@ SlopeFlowResult SlopeFlowAnalysis::finish() const {
   r.final_max_speed =
       last_.speed.empty() ? 0.0 : *std::max_element(last_.speed.begin(), last_.speed.end());
   r.total_mass = released_mass_;
-  r.removed_mass =
-      std::max(0.0, released_mass_ - std::accumulate(last_.mass.begin(), last_.mass.end(), 0.0));
+  r.removed_mass = std::max(0.0, released_mass_ - last_.totalMass());
 
   r.deposit = heightMap(last_sand_, last_obstacles_, dp, setup_.cell);
   for (std::size_t c = 0; c < r.deposit.height.size(); ++c)

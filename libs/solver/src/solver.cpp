@@ -147,8 +147,6 @@ void Solver::sortParticles() {
   lists_current_ = true;
 }
 
-// sigma/rho^2 of each particle with sigma = -P I + S (sand, S already on the yield surface)
-// or -max(P, 0) I (walls: dynamic boundary particles carry pressure only and never pull).
 // The equation of state P = K (rho/rho0 - 1), cut at the yield surface's tension limit for
 // sand; a wall carries pressure only (the dynamic boundary of Crespo et al. 2007), never tension.
 double Solver::pressureOf(double rho, bool sand) const {
@@ -156,6 +154,8 @@ double Solver::pressureOf(double rho, bool sand) const {
   return sand ? std::max(p, yield_.tensionCutoffPressure()) : std::max(p, 0.0);
 }
 
+// What a pair needs of each active particle's sigma/rho^2 (sigma = -P I + S for sand, S already
+// on the yield surface; -max(P, 0) I for walls, which never pull): P and 1/rho^2.
 void Solver::prepareStress(const State& s) {
   const auto na = static_cast<std::int64_t>(active_.size());
 #pragma omp parallel for schedule(static)

@@ -60,8 +60,8 @@ struct Vacuum {
   int regions = 0;    // 1 where a wake was found, else 0 (the report's vacuum_regions)
   bool open = false;  // the wake reaches the flow's front instead of closing behind it
 };
-// The vacuum behind the obstacle of wall id `wall` on the map (kVacuumDefinition).
-Vacuum vacuum(const HeightMap& map, int wall, const Footprint& fp);
+// The vacuum behind the obstacle with footprint `fp` on the map (kVacuumDefinition).
+Vacuum vacuum(const HeightMap& map, const Footprint& fp);
 
 struct Upstream {
   double window_start = 0, window_end = 0;  // s range of the upstream window, m

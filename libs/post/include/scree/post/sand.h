@@ -16,6 +16,7 @@ struct SandPoints {
   std::vector<double> mass;     // kg
   std::vector<double> speed;    // |velocity|, m/s (zero where the set has no velocity field)
   std::size_t size() const { return x.size(); }
+  double totalMass() const;  // kg
 };
 
 // Copies the sand of `set`. Needs the position, mass and kind fields; throws Error naming the
