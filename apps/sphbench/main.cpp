@@ -47,6 +47,7 @@ struct Options {
   bool sweep = false;
   std::vector<long> sizes{10000, 30000, 100000, 300000, 1000000, 2000000};
   std::vector<int> thread_list{1, 2};
+  int repeat = 1;          // sweep: runs of each size and thread count, interleaved
   long rebuild_every = 0;  // 0: when the solver's skin criterion asks
   bool quiet = false;
 };
@@ -373,6 +374,31 @@ void writeJson(const std::string& path, const json& j) {
   if (!out) throw scree::IoError(path, "cannot write the JSON file");
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// The runs of one size and thread count, in the order they ran.
+std::vector<const json*> runsOf(const json& runs, long size, int threads) {
+  std::vector<const json*> out;
+  for (const auto& r : runs)
+    if (r["particles_target"].get<long>() == size && r["threads"].get<int>() == threads)
+      out.push_back(&r);
+  return out;
+}
+
+double medianOf(const std::vector<const json*>& runs, const char* key) {
+  std::vector<double> v;
+  for (const json* r : runs) v.push_back((*r)[key].get<double>());
+  return median(v);
+}
+
+// Every size at every thread count, --repeat times. This machine's speed drifts by tens of
+// per cent over minutes (other guests on the host), so a repeat runs the thread counts back
+// to back, in alternating order, and the speed-up of a size is the median over the repeats of
+// the ratio within one repeat; the figures per size and thread count are medians too.
 json sweep(const Options& opt) {
   json runs = json::array();
   std::printf("%10s %8s %8s %9s %3s %6s %11s %9s %11s %6s %6s %6s %6s\n", "particles", "sand",
@@ -380,53 +406,81 @@ json sweep(const Options& opt) {
               "frc %", "sort %");
   std::fflush(stdout);
   for (const long size : opt.sizes) {
-    for (const int t : opt.thread_list) {
-      json r = runOne(opt, size, t);
-      const double wall = r["wall_seconds"].get<double>();
-      std::printf("%10ld %8ld %8ld %9.4g %3d %6ld %11.4g %9.4g %11.4g %6.1f %6ld %6.1f %6.1f\n",
-                  r["particles"].get<long>(), r["particles_sand"].get<long>(),
-                  r["particles_wall"].get<long>(), r["dp_m"].get<double>(), r["threads"].get<int>(),
-                  r["steps"].get<long>(), r["particle_steps_per_s"].get<double>(),
-                  1e6 * r["seconds_per_particle_step"].get<double>(),
-                  r["pair_interactions_per_s"].get<double>(),
-                  r["neighbours_per_particle"].get<double>(), r["bytes_per_particle"].get<long>(),
-                  100.0 * r["phase_seconds"]["forces"].get<double>() / wall,
-                  100.0 * r["phase_seconds"]["sort_search"].get<double>() / wall);
-      std::fflush(stdout);
-      runs.push_back(std::move(r));
+    for (int rep = 0; rep < opt.repeat; ++rep) {
+      std::vector<int> order = opt.thread_list;
+      if (rep % 2) std::reverse(order.begin(), order.end());
+      for (const int t : order) {
+        json r = runOne(opt, size, t);
+        r["repeat"] = rep;
+        const double wall = r["wall_seconds"].get<double>();
+        std::printf("%10ld %8ld %8ld %9.4g %3d %6ld %11.4g %9.4g %11.4g %6.1f %6ld %6.1f %6.1f\n",
+                    r["particles"].get<long>(), r["particles_sand"].get<long>(),
+                    r["particles_wall"].get<long>(), r["dp_m"].get<double>(),
+                    r["threads"].get<int>(), r["steps"].get<long>(),
+                    r["particle_steps_per_s"].get<double>(),
+                    1e6 * r["seconds_per_particle_step"].get<double>(),
+                    r["pair_interactions_per_s"].get<double>(),
+                    r["neighbours_per_particle"].get<double>(), r["bytes_per_particle"].get<long>(),
+                    100.0 * r["phase_seconds"]["forces"].get<double>() / wall,
+                    100.0 * r["phase_seconds"]["sort_search"].get<double>() / wall);
+        std::fflush(stdout);
+        runs.push_back(std::move(r));
+      }
     }
   }
-  // Speed-up from the first to the last thread count, per size; flatness per thread count.
+  // Speed-up from the first to the last thread count, per size (the median over the repeats
+  // of the ratio within a repeat); flatness per thread count, from the median costs.
   json speedups = json::array();
   if (opt.thread_list.size() >= 2) {
     const int t_lo = opt.thread_list.front(), t_hi = opt.thread_list.back();
     for (const long size : opt.sizes) {
-      const json *a = nullptr, *b = nullptr;
-      for (const auto& r : runs)
-        if (r["particles_target"].get<long>() == size) {
-          if (r["threads"].get<int>() == t_lo) a = &r;
-          if (r["threads"].get<int>() == t_hi) b = &r;
-        }
-      if (a && b) {
-        const double s =
-            (*b)["particle_steps_per_s"].get<double>() / (*a)["particle_steps_per_s"].get<double>();
-        speedups.push_back({{"particles", (*b)["particles"]},
-                            {"threads_from", t_lo},
-                            {"threads_to", t_hi},
-                            {"speedup", s}});
-        std::printf("speed-up %d -> %d threads at %ld particles: %.3f\n", t_lo, t_hi,
-                    (*b)["particles"].get<long>(), s);
-      }
+      const auto a = runsOf(runs, size, t_lo), b = runsOf(runs, size, t_hi);
+      if (a.empty() || a.size() != b.size()) continue;
+      std::vector<double> ratios;
+      for (std::size_t k = 0; k < a.size(); ++k)
+        ratios.push_back((*b[k])["particle_steps_per_s"].get<double>() /
+                         (*a[k])["particle_steps_per_s"].get<double>());
+      const double s = median(ratios);
+      const auto [lo, hi] = std::minmax_element(ratios.begin(), ratios.end());
+      speedups.push_back({{"particles", (*b[0])["particles"]},
+                          {"threads_from", t_lo},
+                          {"threads_to", t_hi},
+                          {"speedup", s},
+                          {"speedup_per_repeat", ratios}});
+      std::printf("speed-up %d -> %d threads at %ld particles: %.3f", t_lo, t_hi,
+                  (*b[0])["particles"].get<long>(), s);
+      if (ratios.size() > 1)
+        std::printf(" (median of %zu repeats, %.3f .. %.3f)", ratios.size(), *lo, *hi);
+      std::printf("\n");
     }
   }
+  json medians = json::array();
+  for (const long size : opt.sizes)
+    for (const int t : opt.thread_list) {
+      const auto rs = runsOf(runs, size, t);
+      if (rs.empty()) continue;
+      medians.push_back(
+          {{"particles", (*rs[0])["particles"]},
+           {"particles_sand", (*rs[0])["particles_sand"]},
+           {"threads", t},
+           {"repeats", rs.size()},
+           {"particle_steps_per_s", medianOf(rs, "particle_steps_per_s")},
+           {"seconds_per_particle_step", medianOf(rs, "seconds_per_particle_step")},
+           {"seconds_per_sand_particle_step", medianOf(rs, "seconds_per_sand_particle_step")}});
+    }
+  if (opt.repeat > 1)
+    for (const auto& m : medians)
+      std::printf("median of %ld at %ld particles, %d threads: %.4g particle-steps/s\n",
+                  m["repeats"].get<long>(), m["particles"].get<long>(), m["threads"].get<int>(),
+                  m["particle_steps_per_s"].get<double>());
   json flatness = json::array();
   for (const int t : opt.thread_list)
     for (const char* per : {"particle", "sand_particle"}) {
       const std::string key = std::string("seconds_per_") + per + "_step";
       double lo = 1e300, hi = 0;
-      for (const auto& r : runs)
-        if (r["threads"].get<int>() == t) {
-          const double c = r[key].get<double>();
+      for (const auto& m : medians)
+        if (m["threads"].get<int>() == t) {
+          const double c = m[key].get<double>();
           lo = std::min(lo, c);
           hi = std::max(hi, c);
         }
@@ -443,6 +497,7 @@ json sweep(const Options& opt) {
     }
   json out;
   out["runs"] = runs;
+  out["medians"] = medians;
   out["speedup"] = speedups;
   out["flatness"] = flatness;
   return out;
@@ -463,7 +518,9 @@ int main(int argc, char** argv) {
       "timed clamp(1e7/N, 5, 200).\n"
       "--sweep runs every --sizes at every --thread-list and reports the cost per\n"
       "particle-step and per sand particle-step (walls own no pairs; their share falls\n"
-      "with N), and the speed-up.\n"
+      "with N), and the speed-up; with --repeat R each size runs R times, the thread\n"
+      "counts back to back in alternating order, and the figures are medians (the\n"
+      "speed-up: of the ratios within a repeat), which the machine's drift moves less.\n"
       "\n"
       "Exit codes: 0 done, 1 bad command line, 2 bad case file, 3 other failure,\n"
       "4 a guard tripped during the run."};
@@ -488,6 +545,9 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   app.add_option("--thread-list", opt.thread_list, "thread counts for --sweep (default 1,2)")
       ->delimiter(',');
+  app.add_option("--repeat", opt.repeat,
+                 "--sweep: runs of each size and thread count, interleaved (default 1)")
+      ->check(CLI::Range(1, 100));
   app.add_option("--rebuild-every", opt.rebuild_every,
                  "sort and rebuild the neighbour lists every K timed steps, so that windows of "
                  "any size carry the same share of that cost (default 0: only when the "

@@ -49,6 +49,14 @@ scree_app_test(sphrun.bad_option CODE 1 MATCH "not expected: --no-such-option"
 scree_app_test(sphpost.bad_option CODE 1 MATCH "not expected: --no-such-option"
                COMMAND ${sphpost} --no-such-option)
 
+# sphbench's sweep with repeats (issue 6): the thread counts run back to back in each repeat,
+# and the speed-up and the figures are medians over the repeats.
+scree_app_test(sphbench.sweep_repeat CODE 0
+               STDOUT_MATCH "speed-up 1 -> 2 threads at [0-9]+ particles: [0-9.]+ \\(median of 2 repeats"
+                            "median of 2 at [0-9]+ particles, 2 threads: [0-9.e+]+ particle-steps/s"
+               COMMAND $<TARGET_FILE:sphbench> --sweep --sizes 2000 --repeat 2 --warmup 2
+                       --steps 2 -q)
+
 # sphprep: the case file.
 scree_app_test(sphprep.valid_tiny_case CODE 0
                COMMAND ${sphprep} ${inputs}/tiny.yaml -o ${work}/tiny -q)
