@@ -309,6 +309,7 @@ json runOne(const Options& opt, long target, int threads) {
   r["peak_rss_bytes"] = statusBytes("VmHWM");
   json ph;
   ph["sort_search"] = p1.sort - p0.sort;
+  ph["stress"] = p1.stress - p0.stress;
   ph["forces"] = p1.forces - p0.forces;
   ph["integrate"] = p1.integrate - p0.integrate;
   ph["guards"] = p1.guards - p0.guards;
@@ -356,11 +357,11 @@ void printRun(const json& r) {
               r["heap_growth_bytes_per_particle"].get<double>(),
               r["rss_growth_bytes_per_particle"].get<double>());
   std::printf(
-      "phases                  sort/search %.3f s (%.1f %%), forces %.3f s (%.1f %%), "
-      "integrate %.3f s (%.1f %%), guards %.3f s (%.1f %%), other %.3f s\n",
-      ph["sort_search"].get<double>(), pct("sort_search"), ph["forces"].get<double>(),
-      pct("forces"), ph["integrate"].get<double>(), pct("integrate"), ph["guards"].get<double>(),
-      pct("guards"), ph["other"].get<double>());
+      "phases                  sort/search %.3f s (%.1f %%), stress %.3f s (%.1f %%), forces %.3f "
+      "s (%.1f %%), integrate %.3f s (%.1f %%), guards %.3f s (%.1f %%), other %.3f s\n",
+      ph["sort_search"].get<double>(), pct("sort_search"), ph["stress"].get<double>(),
+      pct("stress"), ph["forces"].get<double>(), pct("forces"), ph["integrate"].get<double>(),
+      pct("integrate"), ph["guards"].get<double>(), pct("guards"), ph["other"].get<double>());
 }
 
 void writeJson(const std::string& path, const json& j) {

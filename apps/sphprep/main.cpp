@@ -16,15 +16,19 @@
 
 namespace {
 
-// A rough rate for the cost estimate: full predictor-corrector particle-steps per second on
-// two cores (measured by sphbench; see docs/performance.md).
-constexpr double kEstimatedParticleStepsPerSecond = 1.0e6;
+// A rough cost for the estimate: wall seconds per sand particle and predictor-corrector step
+// on two cores. sphbench measured 0.83 to 1.01 us per sand particle-step from 10k to 2M
+// particles (docs/performance.md), the walls near the sand included. Sand owns every pair, and
+// walls away from it take no part in a step (only in the sorts), so the sand count, not the
+// total, sets the cost: a scene that is mostly far wall (the stake rows) costs little more.
+constexpr double kEstimatedSecondsPerSandParticleStep = 1.0e-6;
 
 void preflight(const scree::geometry::BuiltScene& scene, const scree::RunParameters& p) {
   std::printf("Scene '%s' (case hash %s)\n", p.case_name.c_str(), p.case_hash.c_str());
   std::printf("  %-24s %-6s %10s %12s\n", "part", "kind", "particles", "mass [kg]");
-  std::size_t total = 0;
+  std::size_t total = 0, sand = 0;
   for (const auto& part : scene.parts) {
+    if (part.kind == "fill") sand += part.particles;
     std::printf("  %-24s %-6s %10zu %12.5g\n", part.name.c_str(), part.kind.c_str(), part.particles,
                 part.mass);
     total += part.particles;
@@ -65,15 +69,16 @@ void preflight(const scree::geometry::BuiltScene& scene, const scree::RunParamet
   // Once sand yields, only K resists its compression: sqrt(K / rho0) is the speed an impact
   // must stay well below (pressure.model: mach sets it from the flow's top speed).
   const double pressure_wave = std::sqrt(p.bulk_modulus / p.material.density);
-  std::printf("  pressure wave sqrt(K/rho0) %.3g m/s: density within about 1 %% for flows up to "
-              "%.2g m/s (Mach 0.1)%s\n",
-              pressure_wave, 0.1 * pressure_wave,
-              p.pressure_model == "mach" ? "" : "; faster flows: pressure.model mach, speed");
+  std::printf(
+      "  pressure wave sqrt(K/rho0) %.3g m/s: density within about 1 %% for flows up to "
+      "%.2g m/s (Mach 0.1)%s\n",
+      pressure_wave, 0.1 * pressure_wave,
+      p.pressure_model == "mach" ? "" : "; faster flows: pressure.model mach, speed");
   std::printf("  time step about %.3g s (CFL %.2g): %.3g steps to t = %.3g s\n", dt, p.cfl, steps,
               p.end_time);
-  const double cost = steps * static_cast<double>(total) / kEstimatedParticleStepsPerSecond;
-  std::printf("  estimated cost: %.3g particle-steps, about %.0f s on 2 cores\n",
-              steps * static_cast<double>(total), cost);
+  const double sand_steps = steps * static_cast<double>(sand);
+  std::printf("  estimated cost: %.3g sand particle-steps, about %.0f s on 2 cores\n", sand_steps,
+              sand_steps * kEstimatedSecondsPerSandParticleStep);
 }
 
 }  // namespace

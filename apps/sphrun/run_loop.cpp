@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scree/core/error.h"
@@ -24,6 +26,42 @@ namespace {
 
 namespace fs = std::filesystem;
 using io::FrameInfo;
+using Clock = std::chrono::steady_clock;
+
+// Adds the wall time of its scope to a total (the run's output phase).
+class ScopeTimer {
+ public:
+  explicit ScopeTimer(double& total) : total_(total), start_(Clock::now()) {}
+  ~ScopeTimer() { total_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  ScopeTimer(const ScopeTimer&) = delete;
+  ScopeTimer& operator=(const ScopeTimer&) = delete;
+
+ private:
+  double& total_;
+  Clock::time_point start_;
+};
+
+// "sort/search 1.2 s (3 %), ..." for the done line: the solver's phases over this run's
+// steps, then the frames and checkpoints written, then the rest of the wall time.
+std::string phaseSplit(const solver::PhaseSeconds& a, const solver::PhaseSeconds& b, double output,
+                       double wall) {
+  const std::pair<const char*, double> parts[] = {
+      {"sort/search", b.sort - a.sort},
+      {"stress", b.stress - a.stress},
+      {"forces", b.forces - a.forces},
+      {"integrate", b.integrate - a.integrate},
+      {"guards", b.guards - a.guards},
+      {"output", output},
+      {"other", wall - (b.total() - a.total()) - output}};
+  std::string out;
+  for (const auto& [name, seconds] : parts) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s%s %.3g s (%.0f %%)", out.empty() ? "" : ", ", name, seconds,
+                  100.0 * seconds / std::max(wall, 1e-9));
+    out += buf;
+  }
+  return out;
+}
 
 class FrameWriter {
  public:
@@ -231,7 +269,9 @@ int run(const RunOptions& opt) {
     log::warn("resuming with the checkpoint's counts: " +
               warningCounts(restored_warnings, outflow));
 
+  double output_seconds = 0;  // frames and checkpoints written inside the timed loop
   auto writeCheckpoint = [&] {
+    const ScopeTimer timer(output_seconds);
     io::Checkpoint cp;
     cp.last_frame = frames.infos().back();
     cp.time = solver.time();
@@ -248,6 +288,7 @@ int run(const RunOptions& opt) {
   long warnings_logged = warningTotal(restored_warnings, outflow);
   long outflow_logged = outflow ? restored_warnings.removed : 0;
   auto writeFrame = [&] {
+    const ScopeTimer timer(output_seconds);
     solver.updateDerivedFields();
     frames.write({next_index, solver.time(), solver.stepCount()}, particles);
     ++next_index;
@@ -271,6 +312,8 @@ int run(const RunOptions& opt) {
   }
 
   const auto wall0 = std::chrono::steady_clock::now();
+  const solver::PhaseSeconds phases0 = solver.phaseSeconds();
+  output_seconds = 0;
   auto last_progress = wall0;
   const long steps0 = solver.stepCount();
   const double sim0 = solver.time();
@@ -326,6 +369,7 @@ int run(const RunOptions& opt) {
   log::info("done: t = " + std::to_string(solver.time()) + " s in " +
             std::to_string(solver.stepCount()) + " steps, " + std::to_string(next_index) +
             " frames, wall " + formatDuration(wall) + ", " + rate + " particle-steps/s");
+  log::info("time by phase: " + phaseSplit(phases0, solver.phaseSeconds(), output_seconds, wall));
   if (outflow && solver.guardWarnings().removed > 0)
     log::info(outflowCount(solver.guardWarnings()));
   if (warningTotal(solver.guardWarnings(), outflow) > 0)

@@ -221,9 +221,10 @@ void Solver::step() {
 
   const State cur = currentState();
   const State half = halfState();
+  const double stress0 = phases_.stress;  // evaluate times its prepareStress apart
   evaluate(cur, deriv_);
   double t2 = now();
-  phases_.forces += t2 - t1;
+  phases_.forces += t2 - t1 - (phases_.stress - stress0);
 
   const double dt = stableTimeStep(cur, deriv_);
   if (dt < params_.min_time_step)
@@ -259,9 +260,10 @@ void Solver::step() {
   double t3 = now();
   phases_.integrate += t3 - t2;
 
+  const double stress1 = phases_.stress;
   evaluate(half, deriv_);
   double t4 = now();
-  phases_.forces += t4 - t3;
+  phases_.forces += t4 - t3 - (phases_.stress - stress1);
 
   // Corrector: advance t^n -> t^n+1 with the half-step derivatives.
   const double* mass = particles_.f64(field::kMass).data();

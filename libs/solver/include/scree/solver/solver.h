@@ -20,10 +20,14 @@
 
 namespace scree::solver {
 
+// Wall time of a run's steps by phase. stress is the equation of state and the parts of
+// sigma/rho^2 that each force pass starts with (prepareStress); the Jaumann rate is in forces
+// (the pass's last loop) and the return map in integrate (fused with the predictor and the
+// corrector).
 struct PhaseSeconds {
-  double sort = 0, forces = 0, integrate = 0, guards = 0;
+  double sort = 0, stress = 0, forces = 0, integrate = 0, guards = 0;
   long sorts = 0;  // how many times the particles were sorted and the lists rebuilt
-  double total() const { return sort + forces + integrate + guards; }
+  double total() const { return sort + stress + forces + integrate + guards; }
 };
 
 struct StepStats {
@@ -155,7 +159,7 @@ class Solver {
   long step_ = 0;
   StepStats stats_;
   PhaseSeconds phases_;
-  bool lists_current_ = false;  // grid and neighbour lists match the particles' order
+  bool lists_current_ = false;        // grid and neighbour lists match the particles' order
   bool derivatives_current_ = false;  // deriv_ is the last evaluation's, in today's order
   double drift_ = 0;  // the sum over steps since the lists were built of the largest travel, m
   GuardWarnings warnings_;
