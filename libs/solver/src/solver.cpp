@@ -4,7 +4,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "neighbour_list_impl.h"
@@ -12,6 +11,7 @@
 #include "scree/solver/guards.h"
 #include "scree/solver/kernels.h"
 #include "scree/solver/pair_physics.h"
+#include "wall_clock.h"
 
 namespace scree::solver {
 namespace {
@@ -26,11 +26,6 @@ constexpr double kStepTravel = 0.025;
 // rebuilt. A larger skin rebuilds less often but lists more pairs that the passes reject
 // (docs/performance.md has the measured trade-off).
 constexpr double kListSkin = 0.1;
-
-double now() {
-  using C = std::chrono::steady_clock;
-  return std::chrono::duration<double>(C::now().time_since_epoch()).count();
-}
 
 }  // namespace
 
@@ -211,19 +206,19 @@ double Solver::applyReturnMap(double rho, Sym6& dev) const {
 }
 
 void Solver::step() {
-  double t0 = now();
+  double t0 = wallSeconds();
   if (!lists_current_ || 2.0 * drift_ + kStepTravel * support_ > kListSkin * support_) {
     if (outflow_pending_) removeOutside();
     sortParticles();
   }
-  double t1 = now();
+  double t1 = wallSeconds();
   phases_.sort += t1 - t0;
 
   const State cur = currentState();
   const State half = halfState();
   const double stress0 = phases_.stress;  // evaluate times its prepareStress apart
   evaluate(cur, deriv_);
-  double t2 = now();
+  double t2 = wallSeconds();
   phases_.forces += t2 - t1 - (phases_.stress - stress0);
 
   const double dt = stableTimeStep(cur, deriv_);
@@ -257,12 +252,12 @@ void Solver::step() {
       for (int c = 0; c < 6; ++c) half.s[c][i] = 0.0;
     }
   }
-  double t3 = now();
+  double t3 = wallSeconds();
   phases_.integrate += t3 - t2;
 
   const double stress1 = phases_.stress;
   evaluate(half, deriv_);
-  double t4 = now();
+  double t4 = wallSeconds();
   phases_.forces += t4 - t3 - (phases_.stress - stress1);
 
   // Corrector: advance t^n -> t^n+1 with the half-step derivatives.
@@ -291,10 +286,10 @@ void Solver::step() {
   time_ += dt;
   ++step_;
   derivatives_current_ = true;
-  double t5 = now();
+  double t5 = wallSeconds();
   phases_.integrate += t5 - t4;
   checkGuards();
-  phases_.guards += now() - t5;
+  phases_.guards += wallSeconds() - t5;
 }
 
 // Coulomb wall friction as a velocity-limited impulse (the usual frictional contact of DEM):

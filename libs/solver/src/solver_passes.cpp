@@ -2,12 +2,12 @@
 // The two pair passes of a step: summed density and the derivatives (continuity, momentum,
 // velocity gradient and Jaumann rate). Both evaluate each pair once over the half lists and add
 // its share to both particles (NeighbourList: owners, chunks and colours).
-#include <chrono>
 #include <cmath>
 
 #include "scree/solver/kernels.h"
 #include "scree/solver/pair_physics.h"
 #include "scree/solver/solver.h"
+#include "wall_clock.h"
 
 namespace scree::solver {
 namespace {
@@ -94,12 +94,9 @@ void Solver::sumWallDensities(const Kernel& kernel) {
 template <class Kernel>
 void Solver::evaluate(const Kernel& kernel_ref, const State& s, Derivatives& d) {
   if (summation_) sumDensity(kernel_ref, s);
-  {
-    using Clock = std::chrono::steady_clock;
-    const auto t0 = Clock::now();
-    prepareStress(s);
-    phases_.stress += std::chrono::duration<double>(Clock::now() - t0).count();
-  }
+  const double t0 = wallSeconds();
+  prepareStress(s);
+  phases_.stress += wallSeconds() - t0;
   const auto na = static_cast<std::int64_t>(active_.size());
   const double* mass = particles_.f64(field::kMass).data();
   const double r2max = support_ * support_;
