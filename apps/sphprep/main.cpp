@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <thread>
 #include <unordered_map>
 
@@ -75,6 +76,91 @@ std::size_t wallsNearSand(const scree::ParticleSet& set, double reach) {
   return near;
 }
 
+std::string alongText(const std::array<double, 3>& d) {
+  return "(" + fmt("%.3g", d[0]) + ", " + fmt("%.3g", d[1]) + ", " + fmt("%.3g", d[2]) + ")";
+}
+
+// What the lattice does not resolve, each as a warning (issued whether or not the pre-flight
+// report is printed, and written to prep.json): bodies too thin, a solid's separate pieces
+// joined by its particles, gaps inside a solid or between walls too narrow for the sand.
+void resolutionWarnings(const scree::geometry::BuiltScene& scene, const scree::RunParameters& p) {
+  const double dp = p.particle_spacing;
+  const double support = p.kernelSupportRadius();
+  for (const auto& part : scene.parts) {
+    const auto& t = part.thinnest;
+    if (t.bodies == 0) continue;
+    const std::string what = part.kind + " '" + part.name + "'";
+    if (t.particles < kMinParticlesAcross)
+      scree::log::warn(what + ": its thinnest body is " + std::to_string(t.particles) +
+                       " particles across (" + fmt("%.4g", t.extent) + " m along " +
+                       alongText(t.direction) + "), below " + std::to_string(kMinParticlesAcross) +
+                       ": the flow in and round it is not resolved; dp " +
+                       fmt("%.3g", t.extent / kMinParticlesAcross) + " m or less resolves it");
+    // Pieces of the mesh that the particles join: the gaps between them (or some of them)
+    // are closed at this dp, whatever their faces' place on the lattice.
+    if (part.mesh_pieces > t.bodies)
+      scree::log::warn(what + ": its mesh has " + std::to_string(part.mesh_pieces) +
+                       " separate pieces but its particles make " + std::to_string(t.bodies) +
+                       " bodies (centres within 1.5 dp joined): gaps between pieces are closed "
+                       "at dp " +
+                       fmt("%.3g", dp) +
+                       " m and no sand passes them (unless the pieces touch by design); "
+                       "lower dp until each gap is at least two spacings across");
+    // Two spacings of free width hold two files of sand particles; one is a single file
+    // pressed by both sides (a 1 cm gap at dp 1 cm).
+    if (t.narrowest_gap >= 0 && t.narrowest_gap < 2 * dp - 1e-9 * dp)
+      scree::log::warn(what + ": a gap between its bodies is " + fmt("%.3g", t.narrowest_gap) +
+                       " m across (" + fmt("%.2g", t.narrowest_gap / dp) + " spacings, at (" +
+                       fmt("%.4g", t.gap_at[0]) + ", " + fmt("%.4g", t.gap_at[1]) + ", " +
+                       fmt("%.4g", t.gap_at[2]) +
+                       ") m): the flow through it is not resolved; lower dp to about " +
+                       fmt("%.3g", 0.5 * t.narrowest_gap) + " m (two spacings across)");
+  }
+  // Walls that touch by design (a stake on a panel, side walls on its edges, a mesh on the
+  // floor) have particles that are lattice neighbours: dp, sqrt(2) dp or sqrt(3) dp apart, a
+  // gap of at most 0.73 dp. No sand particle fits in a gap below dp (it needs 2 dp between
+  // centres), so those count as contact, not as a gap to resolve.
+  for (const auto& gap : scene.wall_gaps)
+    if (gap.gap >= dp && gap.gap < support)
+      scree::log::warn("the gap between walls '" + gap.first + "' and '" + gap.second + "' (" +
+                       fmt("%.3g", gap.gap) + " m) is narrower than the kernel support (" +
+                       fmt("%.3g", support) +
+                       " m): sand in it sees both walls; widen it or lower dp");
+}
+
+// OUT/prep.json: the scene's parts, what the lattice resolves of them and every warning this
+// sphprep issued, for scripts and sphstudy's table (the pre-flight report is for people).
+void writePrepJson(const std::filesystem::path& path, const scree::geometry::BuiltScene& scene,
+                   const scree::RunParameters& p) {
+  using nlohmann::json;
+  json parts = json::array();
+  bool resolved = true;  // every piece of every mesh a body of its own
+  for (const auto& part : scene.parts) {
+    if (part.mesh_pieces > 0 && part.thinnest.bodies > 0 && part.mesh_pieces > part.thinnest.bodies)
+      resolved = false;
+    json j{{"name", part.name},
+           {"kind", part.kind},
+           {"particles", part.particles},
+           {"mass_kg", part.mass}};
+    if (part.thinnest.bodies > 0) {
+      j["bodies"] = part.thinnest.bodies;
+      j["thinnest_particles_across"] = part.thinnest.particles;
+      j["narrowest_gap_m"] =
+          part.thinnest.narrowest_gap >= 0 ? json(part.thinnest.narrowest_gap) : json(nullptr);
+    }
+    if (part.mesh_pieces > 0) j["mesh_pieces"] = part.mesh_pieces;
+    parts.push_back(j);
+  }
+  const json out{{"case", p.case_name},
+                 {"case_hash", p.case_hash},
+                 {"dp_m", p.particle_spacing},
+                 {"particles", scene.particles.size()},
+                 {"geometry_resolved", resolved},
+                 {"parts", parts},
+                 {"warnings", scree::log::warningsIssued()}};
+  scree::io::writeTextAtomically(path.string(), out.dump(2) + "\n");
+}
+
 void preflight(const scree::geometry::BuiltScene& scene, const scree::RunParameters& p) {
   std::printf("Scene '%s' (case hash %s)\n", p.case_name.c_str(), p.case_hash.c_str());
   std::printf("  %-24s %-6s %10s %12s\n", "part", "kind", "particles", "mass [kg]");
@@ -89,31 +175,24 @@ void preflight(const scree::geometry::BuiltScene& scene, const scree::RunParamet
   for (const auto& part : scene.parts)
     for (const auto& line : part.details)
       std::printf("  %s: %s\n", part.name.c_str(), line.c_str());
-  // Resolution: the thinnest connected body of each fill and solid wall, in particles.
+  // Resolution: the thinnest connected body of each fill and solid wall, in particles, and
+  // the narrowest gap between a solid wall's bodies (warnings: resolutionWarnings()).
   for (const auto& part : scene.parts) {
     const auto& t = part.thinnest;
     if (t.bodies == 0) continue;
-    const std::string along = "(" + fmt("%.3g", t.direction[0]) + ", " +
-                              fmt("%.3g", t.direction[1]) + ", " + fmt("%.3g", t.direction[2]) +
-                              ")";
     std::printf(
         "  %s: thinnest body %d particles across (%.4g m along %s, the body about "
-        "(%.4g, %.4g, %.4g) m; %zu bodies)\n",
-        part.name.c_str(), t.particles, t.extent, along.c_str(), t.at[0], t.at[1], t.at[2],
-        t.bodies);
-    if (t.particles < kMinParticlesAcross)
-      scree::log::warn(part.kind + " '" + part.name + "': its thinnest body is " +
-                       std::to_string(t.particles) + " particles across (" + fmt("%.4g", t.extent) +
-                       " m along " + along + "), below " + std::to_string(kMinParticlesAcross) +
-                       ": the flow in and round it is not resolved; dp " +
-                       fmt("%.3g", t.extent / kMinParticlesAcross) + " m or less resolves it");
+        "(%.4g, %.4g, %.4g) m; %zu bodies",
+        part.name.c_str(), t.particles, t.extent, alongText(t.direction).c_str(), t.at[0], t.at[1],
+        t.at[2], t.bodies);
+    if (part.mesh_pieces > 0) std::printf(" of its mesh's %zu pieces", part.mesh_pieces);
+    std::printf(")\n");
+    if (t.narrowest_gap >= 0)
+      std::printf("  %s: narrowest gap between its bodies %.4g m, at (%.4g, %.4g, %.4g) m\n",
+                  part.name.c_str(), t.narrowest_gap, t.gap_at[0], t.gap_at[1], t.gap_at[2]);
   }
   const double support = p.kernelSupportRadius();
   const double dp = p.particle_spacing;
-  // Walls that touch by design (a stake on a panel, side walls on its edges, a mesh on the
-  // floor) have particles that are lattice neighbours: dp, sqrt(2) dp or sqrt(3) dp apart, a
-  // gap of at most 0.73 dp. No sand particle fits in a gap below dp (it needs 2 dp between
-  // centres), so those count as contact, not as a gap to resolve.
   std::vector<scree::geometry::WallGap> touching, apart;
   for (const auto& g : scene.wall_gaps) (g.gap < dp ? touching : apart).push_back(g);
   if (!touching.empty()) {
@@ -129,12 +208,6 @@ void preflight(const scree::geometry::BuiltScene& scene, const scree::RunParamet
     const auto& g = apart.front();
     std::printf("  smallest gap between walls: %.4g m ('%s' - '%s'), kernel support %.4g m\n",
                 g.gap, g.first.c_str(), g.second.c_str(), support);
-    for (const auto& gap : apart)
-      if (gap.gap < support)
-        scree::log::warn("the gap between walls '" + gap.first + "' and '" + gap.second + "' (" +
-                         fmt("%.3g", gap.gap) + " m) is narrower than the kernel support (" +
-                         fmt("%.3g", support) +
-                         " m): sand in it sees both walls; widen it or lower dp");
   } else if (p.wall_names.size() > 1) {
     std::printf("  smallest gap between walls: none within %.4g m (kernel support %.4g m)\n",
                 support + 2 * p.particle_spacing, support);
@@ -320,6 +393,7 @@ int main(int argc, char** argv) {
     params.case_text = file.text();
     scree::resolveStiffness(params);
     scree::geometry::applyInitialStress(scene, params);
+    resolutionWarnings(scene, params);
     if (!quiet) preflight(scene, params);
 
     scree::io::ensureWritableFolder(out_dir);
@@ -328,7 +402,10 @@ int main(int argc, char** argv) {
     scree::io::writeXdmfSeries((std::filesystem::path(out_dir) / "scene.xdmf").string(),
                                {scene_path}, {scree::io::FrameInfo{0, params.start_time, 0}},
                                {scene.particles.size()}, scene.particles.fields());
-    if (!quiet) std::printf("wrote %s (and scene.xdmf for ParaView)\n", scene_path.c_str());
+    writePrepJson(std::filesystem::path(out_dir) / "prep.json", scene, params);
+    if (!quiet)
+      std::printf("wrote %s (scene.xdmf for ParaView, prep.json: parts and warnings)\n",
+                  scene_path.c_str());
   } catch (const scree::InputError& e) {
     std::fprintf(stderr, "sphprep: error: %s\n", e.what());
     return 2;

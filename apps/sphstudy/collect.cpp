@@ -97,8 +97,9 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
   CollectSummary sum;
   const auto& runs = ctx.expansion.runs;
   std::vector<RunStatus> status;
-  std::vector<std::optional<json>> reports, meshes;
+  std::vector<std::optional<json>> reports, meshes, preps;
   for (const auto& run : runs) {
+    preps.push_back(readJson(ctx.runDir(run) / "prep.json"));
     status.push_back(readStatus(ctx.runDir(run)));
     reports.push_back(status.back().state == "complete"
                           ? readJson(ctx.runDir(run) / "report" / "report.json")
@@ -191,7 +192,12 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
   for (const auto& u : ctx.study.uncertain)
     table += "," + csvField(u.name + unitSuffix(u.dimension));
   for (const auto& m : metrics) table += "," + csvField(m.name);
-  table += "\n";
+  // What sphprep said of the run's scene (RUN/prep.json): whether every piece of its meshes
+  // stayed a body of its own at the run's dp, and how many warnings it gave.
+  table += ",geometry_resolved,prep_warnings\n";
+  auto resolvedOf = [&](std::size_t i) -> json {
+    return preps[i] ? preps[i]->value("geometry_resolved", json(nullptr)) : json(nullptr);
+  };
   std::vector<std::vector<json>> values(runs.size());
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const Run& run = runs[i];
@@ -231,7 +237,11 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
       ms[m.name] = v;
       table += "," + csvValue(v);
     }
-    table += "\n";
+    const json warnings = preps[i] ? preps[i]->value("warnings", json::array()) : json(nullptr);
+    row["geometry_resolved"] = resolvedOf(i);
+    row["prep_warnings"] = warnings;
+    table += "," + csvValue(row["geometry_resolved"]) + "," +
+             (warnings.is_array() ? std::to_string(warnings.size()) : std::string()) + "\n";
     row["parameters"] = params;
     row["uncertain"] = unc;
     row["metrics"] = ms;
@@ -258,6 +268,19 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
       bands[k][d] = scree::study::bandOf(xs);
     }
   }
+  // A design whose scene lost a piece of its geometry at the study's dp (sphprep: pieces of a
+  // mesh joined by their particles) is not the design it names: it stays in the tables,
+  // marked, and out of the Pareto front and the comparison of bands.
+  std::vector<json> design_resolved(nd, json(nullptr));
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const json r = resolvedOf(i);
+    if (!r.is_boolean()) continue;
+    json& d = design_resolved[static_cast<std::size_t>(runs[i].design)];
+    d = d.is_null() ? r : json(d.get<bool>() && r.get<bool>());
+  }
+  auto unresolved = [&](std::size_t d) {
+    return design_resolved[d].is_boolean() && !design_resolved[d].get<bool>();
+  };
   // Pareto front on the medians of the objectives the table has.
   std::vector<std::size_t> objective_columns;
   std::vector<int> sense;
@@ -272,8 +295,9 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
     std::vector<std::vector<std::optional<double>>> points(nd);
     for (std::size_t d = 0; d < nd; ++d)
       for (std::size_t k : objective_columns)
-        points[d].push_back(bands[k][d] ? std::optional<double>(bands[k][d]->median)
-                                        : std::nullopt);
+        points[d].push_back(bands[k][d] && !unresolved(d)
+                                ? std::optional<double>(bands[k][d]->median)
+                                : std::nullopt);
     front = scree::study::paretoFront(points, sense);
   }
 
@@ -281,7 +305,7 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
   std::string designs = "design";
   for (const auto& p : ctx.study.parameters)
     designs += "," + csvField(p.name + unitSuffix(p.dimension));
-  designs += ",runs,complete,pareto";
+  designs += ",runs,complete,geometry_resolved,pareto";
   for (std::size_t k = 0; k < metrics.size(); ++k)
     if (!metrics[k].boolean)
       designs += "," + csvField(metrics[k].name + "_median") + "," +
@@ -304,8 +328,15 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
     row["runs"] = ids;
     row["complete"] = complete_runs[d];
     row["pareto"] = on_front;
+    row["geometry_resolved"] = design_resolved[d];
+    json warned = json::array();  // the distinct warnings of its runs' sphprep
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      if (static_cast<std::size_t>(runs[i].design) == d && preps[i])
+        for (const auto& w : preps[i]->value("warnings", json::array()))
+          if (std::find(warned.begin(), warned.end(), w) == warned.end()) warned.push_back(w);
+    row["prep_warnings"] = warned;
     designs += "," + std::to_string(all_runs[d]) + "," + std::to_string(complete_runs[d]) + "," +
-               (on_front ? "true" : "false");
+               csvValue(design_resolved[d]) + "," + (on_front ? "true" : "false");
     for (std::size_t k = 0; k < metrics.size(); ++k) {
       if (metrics[k].boolean) continue;
       const auto& b = bands[k][d];
@@ -329,7 +360,7 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
       if (metrics[k].boolean) continue;
       std::vector<std::optional<scree::study::Band>> full(nd);
       for (std::size_t d = 0; d < nd; ++d)
-        if (complete_runs[d] == all_runs[d]) full[d] = bands[k][d];
+        if (complete_runs[d] == all_runs[d] && !unresolved(d)) full[d] = bands[k][d];
       json pairs = json::array();
       for (const auto& s : scree::study::separatedPairs(full))
         pairs.push_back({{"higher", s.higher}, {"lower", s.lower}});
@@ -376,8 +407,12 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
       "median and band (lowest to highest) of a design's complete runs over the samples of the "
       "uncertain inputs (the same samples for every design: a Latin hypercube of their spreads)";
   doc["separated_definition"] =
-      "pairs of designs, each with every sample complete, whose bands do not overlap: "
-      "higher's lowest sample lies above lower's highest";
+      "pairs of designs, each with every sample complete and its geometry resolved, whose "
+      "bands do not overlap: higher's lowest sample lies above lower's highest";
+  doc["geometry_resolved_definition"] =
+      "false where sphprep found pieces of a mesh joined by their particles at the run's dp "
+      "(gaps closed: not the design named; off the Pareto front and the comparison of bands), "
+      "true where every piece stayed a body, null where no prep.json was written";
   json mdefs = json::array();
   for (const auto& m : metrics)
     mdefs.push_back({{"name", m.name},
@@ -391,7 +426,9 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
   doc["pareto"] = {
       {"objectives", objectives},
       {"designs", front},
-      {"definition", "designs no other design matches or beats on every objective (medians)"}};
+      {"definition",
+       "designs with their geometry resolved that no other such design matches or beats on "
+       "every objective (medians)"}};
   doc["designs"] = designs_json;
   doc["separated"] = separated;
   doc["runs"] = runs_json;

@@ -104,7 +104,7 @@ std::string studyPage(const Context& ctx, const std::string& study_json,
          (p["unit"].get<std::string>().empty() ? "" : " [" + esc(p["unit"]) + "]") + "</th>";
   h += "<th>complete</th>";
   for (const auto& m : shown) h += "<th>" + esc(m) + "</th>";
-  h += "<th>Pareto</th></tr>\n";
+  h += "<th>geometry</th><th>Pareto</th></tr>\n";
   for (const auto& d : doc["designs"]) {
     h += "<tr><td>d" + std::to_string(d["design"].get<int>()) + "</td>";
     for (const auto& p : doc["parameters"])
@@ -122,9 +122,33 @@ std::string studyPage(const Context& ctx, const std::string& study_json,
         h += " <span class=\"band\">[" + num(b["low"]) + ", " + num(b["high"]) + "]</span>";
       h += "</td>";
     }
+    const json& resolved = d.value("geometry_resolved", json(nullptr));
+    h +=
+        std::string("<td>") +
+        (resolved.is_boolean() ? (resolved.get<bool>() ? "resolved" : "<b>not resolved</b>") : "") +
+        "</td>";
     h += std::string("<td>") + (d["pareto"].get<bool>() ? "yes" : "") + "</td></tr>\n";
   }
   h += "</table>\n";
+  if (doc.contains("geometry_resolved_definition"))
+    h += "<p class=\"band\">geometry: " + esc(doc["geometry_resolved_definition"]) + ".</p>\n";
+
+  // What sphprep warned of, per design (the same for all its samples unless an uncertain
+  // input is a geometric one).
+  bool any_warned = false;
+  for (const auto& d : doc["designs"])
+    any_warned = any_warned || !d.value("prep_warnings", json::array()).empty();
+  if (any_warned) {
+    h += "<h2>sphprep's warnings</h2>\n<p>Each design's distinct warnings from its runs' "
+         "sphprep (RUN/prep.json): what the particle spacing does not resolve.</p>\n";
+    for (const auto& d : doc["designs"]) {
+      const json warned = d.value("prep_warnings", json::array());
+      if (warned.empty()) continue;
+      h += "<p>" + designLabel(doc, d) + ":</p><ul>\n";
+      for (const auto& w : warned) h += "<li>" + esc(w) + "</li>\n";
+      h += "</ul>\n";
+    }
+  }
 
   h += "<h2>Where designs differ by more than their bands</h2>\n";
   if (doc["samples_per_design"].get<int>() < 2) {

@@ -5,6 +5,7 @@
 #include "geometry_test_util.h"
 #include "scree/core/error.h"
 #include "scree/geometry/mesh_parts.h"
+#include "scree/geometry/scene_builder.h"
 // clang-format off
 #include <gmock/gmock.h>
 // clang-format on
@@ -77,6 +78,24 @@ TEST_F(GeoParameters, StakesOneSpacingWideAreReportedAsUnresolved) {
   EXPECT_TRUE(warned(case1, 0.01));
   EXPECT_FALSE(warned(case1, 0.005));
   EXPECT_FALSE(warned("", 0.01));
+}
+
+// The stake rows as separate pieces: the mesh of case 2's layout is 3 x 22 boxes, and at dp
+// 10 mm its particles make 66 bodies, one per stake; case 1's 3 x 44 boxes 1 cm apart make one
+// body at dp 10 mm (the gaps closed, which sphprep reports and sphstudy marks), and 132 at
+// dp 5 mm.
+TEST_F(GeoParameters, StakesWhoseGapsCloseAreFewerBodiesThanPieces) {
+  auto pieces_and_bodies = [&](const std::string& parameters, double dp) {
+    const auto file = caseWith("walls", "shape: mesh\n    file: " + kStakes + parameters);
+    MeshPartReport report;
+    const auto points = meshWallPoints(file.root().list("walls")[0], dp, 3, report);
+    return std::pair{report.check.shells, thinnestBody(points, dp).bodies};
+  };
+  const std::string case1 =
+      "\n    geo_parameters: {a_col: 1 cm, gap: 0.01, gap_row: 10 mm, n_cols: 44}";
+  EXPECT_EQ(pieces_and_bodies("", 0.01), std::pair(std::size_t{66}, std::size_t{66}));
+  EXPECT_EQ(pieces_and_bodies(case1, 0.01), std::pair(std::size_t{132}, std::size_t{1}));
+  EXPECT_EQ(pieces_and_bodies(case1, 0.005), std::pair(std::size_t{132}, std::size_t{132}));
 }
 
 // Case 1's layout made from case 2's source: 3 rows of 44 boxes 1 cm square and 5 cm high.

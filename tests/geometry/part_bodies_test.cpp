@@ -59,6 +59,26 @@ TEST(ThinnestBody, ASlabTiltedOffTheLatticeIsMeasuredAcrossItsPlane) {
   EXPECT_EQ(t.particles, static_cast<int>(std::floor(t.extent / kDp + 1e-6)));
 }
 
+// Two blocks whose facing particle columns are 3 spacings apart (centres): a free width of 2
+// spacings, the distance less one spacing; one block alone has no gap to measure.
+TEST(ThinnestBody, TheNarrowestGapBetweenBodiesIsTheirClosestParticlesLessASpacing) {
+  std::vector<LatticePoint> pts;
+  addBox(pts, 4, 4, 4, 0);
+  addBox(pts, 4, 4, 4, 0.06);  // first column at 0.065, the other block's last at 0.035
+  const ThinnestBody t = thinnestBody(pts, kDp);
+  EXPECT_EQ(t.bodies, 2u);
+  EXPECT_NEAR(t.narrowest_gap, 0.02, 1e-12);
+  EXPECT_NEAR(t.gap_at[0], 0.05, 1e-12);
+  std::vector<LatticePoint> one;
+  addBox(one, 4, 4, 4, 0);
+  EXPECT_LT(thinnestBody(one, kDp).narrowest_gap, 0);
+  // Beyond 3 spacings apart (centres), no gap is reported: it is resolved whatever it is.
+  std::vector<LatticePoint> far;
+  addBox(far, 4, 4, 4, 0);
+  addBox(far, 4, 4, 4, 0.07);  // 4 spacings between the facing columns' centres
+  EXPECT_LT(thinnestBody(far, kDp).narrowest_gap, 0);
+}
+
 TEST(ThinnestBody, NoPointsNoBody) { EXPECT_EQ(thinnestBody({}, kDp).bodies, 0u); }
 
 }  // namespace

@@ -13,7 +13,8 @@
 - the uncertain friction angle: the same two samples in both designs, one in each half of
   its 34-42 deg spread (a Latin hypercube of two), and each run's case (the text sphprep
   stored in scene.h5, copied to case.yaml) carries the run's --set lines;
-- designs.csv: with two samples the median is their mean, the band their range.
+- designs.csv: with two samples the median is their mean, the band their range;
+- geometry_resolved and prep_warnings are what each run's sphprep wrote to prep.json.
 """
 import csv
 import json
@@ -33,7 +34,7 @@ def check(ok, what):
 rows = list(csv.DictReader(open(os.path.join(d, "table.csv"))))
 check(len(rows) == 4, f"4 runs in table.csv, found {len(rows)}")
 params = ("run", "design", "sample", "state", "stage", "exit_code", "guard", "flank_angle_deg",
-          "phi_deg")
+          "phi_deg", "geometry_resolved", "prep_warnings")
 W, H, W_b, L_b, H_b = 0.12, 0.05, 0.12, 0.08, 0.05  # wedge.geo and building.geo defaults
 
 
@@ -71,6 +72,21 @@ for row in rows:
         check(same(cell, expected(report, meshes, column)),
               f"{run}: {column} = {cell!r} in the table, {expected(report, meshes, column)!r} "
               "in the run's files")
+    # What sphprep said (RUN/prep.json): the wedge and the building are one piece each and
+    # each stays a body at the test's dp, so the geometry is resolved.
+    prep = json.load(open(os.path.join(rd, "prep.json")))
+    check(row["geometry_resolved"] == ("true" if prep["geometry_resolved"] else "false"),
+          f"{run}: geometry_resolved {row['geometry_resolved']!r}, prep.json "
+          f"{prep['geometry_resolved']}")
+    check(prep["geometry_resolved"], f"{run}: sphprep found the wedge or building not resolved")
+    check(row["prep_warnings"] == str(len(prep["warnings"])),
+          f"{run}: prep_warnings {row['prep_warnings']!r}, prep.json has {len(prep['warnings'])}")
+    solids = [part for part in prep["parts"] if part["name"] in ("wedge", "building")]
+    check(len(solids) == 2, f"{run}: prep.json lists {len(solids)} of the wedge and building")
+    for part in solids:
+        check(part.get("mesh_pieces") == 1 and part.get("bodies") == 1,
+              f"{run}: {part['name']} is {part.get('mesh_pieces')} pieces, "
+              f"{part.get('bodies')} bodies")
     half = math.radians(float(row["flank_angle_deg"]))
     wedge = W * (0.5 * W / math.tan(half)) * H / 6
     building = W_b * L_b * H_b
@@ -100,6 +116,7 @@ for dz in designs:
           f"design {dz['design']}: median {dz['peak_force_N_median']} is not the mean of {mine}")
     check(float(dz["peak_force_N_low"]) == min(mine) and float(dz["peak_force_N_high"]) == max(mine),
           f"design {dz['design']}: band [{dz['peak_force_N_low']}, {dz['peak_force_N_high']}]")
+    check(dz["geometry_resolved"] == "true", f"design {dz['design']}: geometry not resolved")
 
 for f in failures:
     print("FAILED:", f)

@@ -6,11 +6,14 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <mutex>
 
 namespace scree::log {
 namespace {
 bool g_quiet = false;  // set once by the app from --quiet
 bool g_progress_open = false;
+std::mutex g_warnings_mutex;
+std::vector<std::string> g_warnings;
 spdlog::logger& logger() {
   static auto l = [] {
     auto s = spdlog::stderr_color_mt("scree");
@@ -33,6 +36,10 @@ void info(const std::string& m) {
   logger().info(m);
 }
 void warn(const std::string& m) {
+  {
+    const std::lock_guard lock(g_warnings_mutex);
+    g_warnings.push_back(m);
+  }
   closeLine();
   logger().warn(m);
 }
@@ -52,4 +59,8 @@ void progress(const std::string& line) {
 }
 void endProgress() { closeLine(); }
 void setQuiet(bool quiet) { g_quiet = quiet; }
+std::vector<std::string> warningsIssued() {
+  const std::lock_guard lock(g_warnings_mutex);
+  return g_warnings;
+}
 }  // namespace scree::log

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <unordered_map>
 
 #include "scree/geometry/mesh.h"
@@ -94,6 +95,14 @@ MeshCheck checkMesh(const TriangleMesh& m) {
   };
   std::unordered_map<std::uint64_t, EdgeUse> edges;
   std::map<std::array<std::uint32_t, 3>, int> faces;
+  // Shells: the mesh's connected pieces, triangles joined through their (merged) vertices.
+  std::vector<std::uint32_t> piece(m.vertices.size());
+  std::iota(piece.begin(), piece.end(), std::uint32_t{0});
+  auto root = [&](std::uint32_t v) {
+    while (piece[v] != v) v = piece[v] = piece[piece[v]];
+    return v;
+  };
+  std::vector<bool> used(m.vertices.size(), false);
   for (const auto& raw : m.triangles) {
     const std::array<std::uint32_t, 3> t{first[raw[0]], first[raw[1]], first[raw[2]]};
     if (degenerate(m, t)) {
@@ -111,7 +120,11 @@ MeshCheck checkMesh(const TriangleMesh& m) {
     }
     const Vec3 &p = m.vertices[t[0]], &q = m.vertices[t[1]], &r = m.vertices[t[2]];
     c.signed_volume += dot(p, cross(q, r)) / 6.0;
+    for (int k = 0; k < 3; ++k) used[t[k]] = true;
+    piece[root(t[0])] = root(t[1]);
+    piece[root(t[1])] = root(t[2]);
   }
+  for (std::uint32_t v = 0; v < piece.size(); ++v) c.shells += used[v] && root(v) == v;
   // Boundary edges (used once) form the holes' rims: chain them into loops.
   std::unordered_multimap<std::uint32_t, std::uint32_t> rim;
   for (const auto& [key, use] : edges) {

@@ -23,6 +23,7 @@ std::string MeshCheck::summary() const {
   std::ostringstream s;
   s << (closed() ? "closed" : "open");
   if (!holes.empty()) s << " (" << holes.size() << (holes.size() == 1 ? " hole" : " holes") << ")";
+  if (shells > 1) s << ", " << shells << " separate pieces";
   if (!hasDefects()) {
     s << ", no defects";
     return s.str();

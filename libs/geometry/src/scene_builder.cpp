@@ -259,8 +259,10 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
                             m * static_cast<double>(points.size()),
                             mesh ? reportLines(mesh_report) : std::vector<std::string>{},
                             {}});
-      if (mesh && mesh_report.side.rfind("inside", 0) == 0)
+      if (mesh && mesh_report.side.rfind("inside", 0) == 0) {
         wall_parts.back().thinnest = thinnestBody(points, dp);
+        wall_parts.back().mesh_pieces = mesh_report.check.shells;
+      }
       walls.push_back({std::move(points), id});
     }
   }

@@ -2,6 +2,7 @@
 #pragma once
 // Logging behind a plain interface, so spdlog's headers stay in one translation unit.
 #include <string>
+#include <vector>
 
 namespace scree::log {
 void info(const std::string& message);
@@ -11,4 +12,6 @@ void error(const std::string& message);
 void progress(const std::string& line);
 void endProgress();
 void setQuiet(bool quiet);
+// Every warning this process has issued, in order (sphprep writes them to prep.json).
+std::vector<std::string> warningsIssued();
 }  // namespace scree::log

@@ -59,6 +59,7 @@ struct MeshCheck {
   std::size_t self_intersecting_pairs = 0;  // pairs of triangles that cross each other
   std::vector<BoundaryLoop> holes;          // boundary edge loops; empty for a closed mesh
   double signed_volume = 0;                 // m^3 after the transform; < 0: normals point inward
+  std::size_t shells = 0;                   // connected pieces (triangles sharing a vertex)
   Vec3 box_min{}, box_max{};
 
   bool closed() const { return holes.empty() && non_manifold_edges == 0; }

@@ -27,6 +27,10 @@ struct ThinnestBody {
   std::array<double, 3> direction{};
   double extent = 0;           // m
   std::array<double, 3> at{};  // the body's centre, m
+  // The narrowest gap between two of the bodies (their closest particles' distance less one
+  // spacing, the width the sand sees, as WallGap's) where one is within 3 spacings; -1 if none.
+  double narrowest_gap = -1;       // m
+  std::array<double, 3> gap_at{};  // midway between those two particles, m
 };
 ThinnestBody thinnestBody(const std::vector<LatticePoint>& points, double spacing);
 
@@ -42,6 +46,7 @@ struct PartSummary {
   // inside): thinnestBody(). Not measured (bodies 0) for walls of layers, whose thickness is
   // their `layers` by design.
   ThinnestBody thinnest;
+  std::size_t mesh_pieces = 0;  // a mesh part's connected pieces (MeshCheck::shells); 0: none
 };
 
 // The closest approach of two different walls: their particles' distance less the dp that
