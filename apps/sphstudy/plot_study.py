@@ -41,6 +41,16 @@ def axis_values(study, param):
     return [labels.index(v) for v in values], labels
 
 
+def style(d):
+    """Marker, colour and fill of a design: the Pareto front red diamonds, a design whose
+    geometry the dp does not resolve (study.json geometry_resolved false) hollow grey."""
+    if d.get("geometry_resolved") is False:
+        return {"fmt": "o", "color": "0.55", "mfc": "white"}
+    if d["pareto"]:
+        return {"fmt": "D", "color": "C3"}
+    return {"fmt": "o", "color": "C0"}
+
+
 def label(p):
     return p["name"] + (f" [{p['unit']}]" if p["unit"] else "")
 
@@ -71,11 +81,9 @@ def metric_chart(study, metric, out_dir):
             band = d["metrics"].get(metric)
             if not band:
                 continue
-            pareto = d["pareto"]
             ax.errorbar([x], [band["median"]],
                         yerr=[[band["median"] - band["low"]], [band["high"] - band["median"]]],
-                        fmt="o" if not pareto else "D", color="C3" if pareto else "C0",
-                        capsize=3, ms=5)
+                        capsize=3, ms=5, **style(d))
             samples = runs_by_design.get(d["design"], [])
             ax.plot([x] * len(samples), samples, ".", color="0.6", ms=3, zorder=0)
         if labels:
@@ -85,7 +93,8 @@ def metric_chart(study, metric, out_dir):
         ax.set_ylabel(metric)
         ax.grid(alpha=0.3)
     fig.suptitle(f"{study['study']}: {metric}\nmedian, band over the samples (bars), samples "
-                 "(grey), Pareto front (red)", fontsize=8)
+                 "(grey dots), Pareto front (red), geometry not resolved at the dp (hollow grey)",
+                 fontsize=8)
     fig.tight_layout()
     name = f"{metric}.png"
     fig.savefig(os.path.join(out_dir, name), dpi=110)
@@ -107,19 +116,19 @@ def pareto_chart(study, out_dir):
             e, x = d["metrics"].get(y_name), d["metrics"].get(o)
             if not e or not x:
                 continue
-            on = d["design"] in front
             ax.errorbar([x["median"]], [e["median"]],
                         xerr=[[x["median"] - x["low"]], [x["high"] - x["median"]]],
                         yerr=[[e["median"] - e["low"]], [e["high"] - e["median"]]],
-                        fmt="D" if on else "o", color="C3" if on else "C0", capsize=2, ms=5)
+                        capsize=2, ms=5, **style(d))
             ax.annotate(f"d{d['design']}", (x["median"], e["median"]), fontsize=7,
                         xytext=(3, 3), textcoords="offset points")
         ax.set_xlabel(o + " (lower is better)")
         ax.set_ylabel(y_name + (" (higher is better)" if y_name == "efficiency_percent"
                                 else " (lower is better)"))
         ax.grid(alpha=0.3)
-    fig.suptitle(f"{study['study']}: Pareto front (red) of the medians\n"
-                 f"objectives {', '.join(objectives)}; bars: bands", fontsize=8)
+    fig.suptitle(f"{study['study']}: Pareto front (red) of the medians of the resolved designs\n"
+                 f"objectives {', '.join(objectives)}; bars: bands; hollow grey: geometry not "
+                 "resolved at the dp", fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, "pareto.png"), dpi=110)
     plt.close(fig)
