@@ -260,6 +260,10 @@ void preflight(const scree::geometry::BuiltScene& scene, const scree::RunParamet
         "  stress diffusion (Feng et al. 2021): delta %.3g on the deviatoric stress, coefficient "
         "delta h sqrt(K/rho0) %.3g m^2/s\n",
         p.stress_diffusion, p.stress_diffusion * p.smoothingLength() * bulk_wave);
+  if (p.gradient_correction)
+    std::printf(
+        "  velocity gradient: kernel gradient correction (Bonet & Lok 1999), exact for a linear "
+        "field where the support is cut\n");
   if (p.artificial_stress_epsilon > 0) {
     const std::string n = p.artificial_stress_exponent > 0
                               ? fmt("%.3g", p.artificial_stress_exponent)

@@ -3,6 +3,7 @@ add_executable(solver_tests
   artificial_stress_test.cpp
   cell_grid_test.cpp
   coulomb_wall_test.cpp
+  gradient_correction_test.cpp
   guards_test.cpp
   kernels_test.cpp
   materials_test.cpp

@@ -70,8 +70,10 @@ RunParameters parseRunParameters(const ConfigNode& root) {
     p.density_lift_on_tension = d->boolean("lift_on_tension", p.density_lift_on_tension);
     p.density_diffusion = d->number("diffusion", p.density_diffusion, Bounds::closed(0.0, 1.0));
   }
-  if (auto st = root.optionalChild("stress"))
+  if (auto st = root.optionalChild("stress")) {
     p.stress_diffusion = st->number("diffusion", p.stress_diffusion, Bounds::closed(0.0, 1.0));
+    p.gradient_correction = st->boolean("gradient_correction", p.gradient_correction);
+  }
   if (auto a = root.optionalChild("artificial_stress")) {
     p.artificial_stress_epsilon =
         a->number("epsilon", p.artificial_stress_epsilon, Bounds::closed(0.0, 1.0));
@@ -208,6 +210,7 @@ std::string toJson(const RunParameters& p) {
       {"density_lift_on_tension", p.density_lift_on_tension},
       {"density_diffusion", p.density_diffusion},
       {"stress_diffusion", p.stress_diffusion},
+      {"gradient_correction", p.gradient_correction},
       {"artificial_stress_epsilon", p.artificial_stress_epsilon},
       {"artificial_stress_exponent", p.artificial_stress_exponent},
       {"integrator", nameOf(p.integrator)},
@@ -277,6 +280,7 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
     p.density_lift_on_tension = j.value("density_lift_on_tension", true);
     p.density_diffusion = j.value("density_diffusion", 0.0);
     p.stress_diffusion = j.value("stress_diffusion", 0.0);
+    p.gradient_correction = j.value("gradient_correction", false);
     p.artificial_stress_epsilon = j.value("artificial_stress_epsilon", 0.0);
     p.artificial_stress_exponent = j.value("artificial_stress_exponent", 0.0);
     p.integrator = modelFromJson<Integrator>(j, "integrator", file);

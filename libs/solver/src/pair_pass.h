@@ -57,6 +57,11 @@ void StepPhysics<Kernel, Wall>::pairPass(const State& s) {
   double* dS[6] = {};
   if (stress_diffusion > 0)
     for (int c = 0; c < 6; ++c) dS[c] = d.stress_diffusion[static_cast<std::size_t>(c)].data();
+  // Kernel gradient correction (RunParameters::gradient_correction): M over sand pairs.
+  const bool correct = params.gradient_correction;
+  double* M[6] = {};
+  if (correct)
+    for (int c = 0; c < 6; ++c) M[c] = d.gradient_moment[static_cast<std::size_t>(c)].data();
   const double artificial_n = v.artificial_exponent_, inv_w_dp = v.artificial_inv_w_dp_;
   const std::array<double, 6>* const R = v.fields_.artificial_stress.data();
   wall.beginPass(v.particles_);
@@ -70,6 +75,8 @@ void StepPhysics<Kernel, Wall>::pairPass(const State& s) {
       for (double* c : L) c[i] = 0.0;
       if (stress_diffusion > 0)
         for (double* c : dS) c[i] = 0.0;
+      if (correct)
+        for (double* c : M) c[i] = 0.0;
     }
     v.neighbours_.forEachOwnerColoured([&](std::uint32_t a) {
       const std::uint32_t i = active[a];
@@ -82,6 +89,7 @@ void StepPhysics<Kernel, Wall>::pairPass(const State& s) {
       const double rhoi = s.rho[i], mi = mass[i], volume_i = mi / rhoi;
       PairSums sum;
       double sum_dS[6] = {0, 0, 0, 0, 0, 0};
+      double sum_M[6] = {0, 0, 0, 0, 0, 0};
       std::uint64_t count = 0;
       // sigma_i/rho_i^2 = (s - p I)/rho^2 (Bui et al. 2008 eq. 20), xx yy zz xy yz zx.
       const double si[6] = {s.s[0][i], s.s[1][i], s.s[2][i], s.s[3][i], s.s[4][i], s.s[5][i]};
@@ -142,6 +150,17 @@ void StepPhysics<Kernel, Wall>::pairPass(const State& s) {
           sum.momentum(mj, f);
           ax[j] -= mi * f.x, ay[j] -= mi * f.y, az[j] -= mi * f.z;
           sum.velocityGradient(mj * rhoj * inv_rho2[j], dvx, dvy, dvz, gx, gy, gz);
+          if (correct) {
+            // (x_j - x_i) (x) grad_i W = -F dx (x) dx, the same for j with (x_i - x_j) and
+            // grad_j W = -grad_i W; each weighted by the other's volume.
+            const double w = -F;
+            const double dd[6] = {dx * dx, dy * dy, dz * dz, dx * dy, dy * dz, dz * dx};
+            const double vj = w * mj * rhoj * inv_rho2[j], vi = w * volume_i;
+            for (int c = 0; c < 6; ++c) {
+              sum_M[c] += vj * dd[c];
+              M[c][j] += vi * dd[c];
+            }
+          }
           addVelocityGradient([&](int c) -> double& { return L[c][j]; }, volume_i, dvx, dvy, dvz,
                               gx, gy, gz);
           continue;
@@ -155,6 +174,12 @@ void StepPhysics<Kernel, Wall>::pairPass(const State& s) {
         double Aij[6] = {Ai[0] + Aw, Ai[1] + Aw, Ai[2] + Aw, Ai[3], Ai[4], Ai[5]};
         const WallPair pair{j, mj, mj * rhoj * inv_rho2[j], r, dvx, dvy, dvz, gx, gy, gz};
         wall.wallStress(with_walls, sum, Aij, pair);
+        if constexpr (Wall::kWallsInVelocityGradient)
+          if (correct) {
+            const double vj = -F * pair.volume_j;
+            const double dd[6] = {dx * dx, dy * dy, dz * dz, dx * dy, dy * dz, dz * dx};
+            for (int c = 0; c < 6; ++c) sum_M[c] += vj * dd[c];
+          }
         // The pair's momentum term on i from wall j; its reaction, -m_i m_j f, is the force on
         // j (kept in the wall's ax, which nothing else uses: walls do not move), unless the
         // wall model changes what the sand feels (it writes the reactions itself).
@@ -167,6 +192,8 @@ void StepPhysics<Kernel, Wall>::pairPass(const State& s) {
       for (int c = 0; c < 9; ++c) L[c][i] += sum.L[c];
       if (stress_diffusion > 0)
         for (int c = 0; c < 6; ++c) dS[c][i] += sum_dS[c];
+      if (correct)
+        for (int c = 0; c < 6; ++c) M[c][i] += sum_M[c];
       pairs += count;
     });
     // Every pair is in: gravity.
@@ -174,6 +201,8 @@ void StepPhysics<Kernel, Wall>::pairPass(const State& s) {
     for (std::int64_t a = 0; a < na; ++a) {
       const std::uint32_t i = active[static_cast<std::size_t>(a)];
       if (kind[i] != kSand) continue;  // a wall's rates stay zero; its drho is summed
+      if (correct)
+        correctGradient([&](int c) -> double& { return L[c][i]; }, [&](int c) { return M[c][i]; });
       ax[i] += gx0;
       ay[i] += gy0;
       az[i] += gz0;

@@ -95,6 +95,13 @@ struct RunParameters {
   // that leaves every particle on the yield surface while their mean carries less shear
   // (measured in docs/remedies.md). 0 is off.
   double stress_diffusion = 0;
+  // The kernel gradient correction of the velocity gradient (Bonet & Lok 1999, Comput.
+  // Methods Appl. Mech. Engrg. 180, 97-115; Randles & Libersky 1996): L_i = (sum_j V_j
+  // (v_j - v_i) (x) grad_i W_ij) M_i^-1 with M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij over the
+  // same sand pairs, so that a linear velocity field's gradient is exact also where the
+  // kernel's support is cut (the free surface, the sand by a wall), where the plain sum
+  // understates the strain rate that drives the stress (stress.gradient_correction).
+  bool gradient_correction = false;
 
   // The artificial stress of Gray, Monaghan & Swift (2001) against the tensile instability
   // (artificial_stress: section; SPEC section 6): each sand particle's principal stresses

@@ -80,4 +80,31 @@ struct PairSums {
   }
 };
 
+// The kernel gradient correction (Bonet & Lok 1999; RunParameters::gradient_correction):
+// L <- L M^-1 with M = sum_j V_j (x_j - x_i) (x) grad_i W_ij (symmetric, xx yy zz xy yz zx),
+// which is the identity where the support is full and makes a linear field's gradient exact
+// where it is cut. Where M is far from invertible (det M below kMinGradientMomentDet: a grain
+// with few neighbours in flight, or a thin sheet) L is left as it is, as a corrected
+// gradient there would amplify the scatter of a handful of pairs. Returns whether it
+// corrected.
+inline constexpr double kMinGradientMomentDet = 0.05;  // a flat free surface: about 0.5
+template <class L9, class M6>
+bool correctGradient(L9&& L, const M6& M) {
+  const double a = M(0), b = M(1), c = M(2), xy = M(3), yz = M(4), zx = M(5);
+  // Cofactors of the symmetric [[a xy zx] [xy b yz] [zx yz c]].
+  const double cxx = b * c - yz * yz, cyy = a * c - zx * zx, czz = a * b - xy * xy;
+  const double cxy = zx * yz - xy * c, cyz = xy * zx - a * yz, czx = xy * yz - b * zx;
+  const double det = a * cxx + xy * cxy + zx * czx;
+  if (!(det > kMinGradientMomentDet)) return false;
+  const double inv = 1.0 / det;
+  const double Minv[9] = {cxx * inv, cxy * inv, czx * inv, cxy * inv, cyy * inv,
+                          cyz * inv, czx * inv, cyz * inv, czz * inv};
+  for (int row = 0; row < 3; ++row) {
+    const double l0 = L(3 * row), l1 = L(3 * row + 1), l2 = L(3 * row + 2);
+    for (int col = 0; col < 3; ++col)
+      L(3 * row + col) = l0 * Minv[col] + l1 * Minv[3 + col] + l2 * Minv[6 + col];
+  }
+  return true;
+}
+
 }  // namespace scree::solver

@@ -119,7 +119,8 @@ class Solver {
   double stableTimeStep(const State& s, const Derivatives& d);
   double applyReturnMap(double rho, Sym6& dev) const;  // returns the density after it
   ScratchOptions scratchOptions() const {
-    return {summation_, artificial_epsilon_ > 0, params_.stress_diffusion > 0};
+    return {summation_, artificial_epsilon_ > 0, params_.stress_diffusion > 0,
+            params_.gradient_correction};
   }
 
   RunParameters params_;

@@ -32,13 +32,17 @@ struct Derivatives {
   // stress.diffusion on only: the diffusion term of the deviatoric stress's rate (Feng et al.
   // 2021; pair_pass.h), xx yy zz xy yz zx, added to the Jaumann rate (StepPhysics::stressRate).
   std::array<std::vector<double>, 6> stress_diffusion;
+  // stress.gradient_correction on only: M = sum_j V_j (x_j - x_i) (x) grad_i W_ij of sand over
+  // its sand pairs (symmetric: xx yy zz xy yz zx), whose inverse corrects velocity_gradient.
+  std::array<std::vector<double>, 6> gradient_moment;
 };
 
 // Which optional scratch arrays a run needs (StepFields::forEachArray).
 struct ScratchOptions {
-  bool summation = false;         // density.model summation: wall_density
-  bool artificial = false;        // artificial_stress.epsilon > 0: artificial_stress
-  bool stress_diffusion = false;  // stress.diffusion > 0: deriv.stress_diffusion
+  bool summation = false;            // density.model summation: wall_density
+  bool artificial = false;           // artificial_stress.epsilon > 0: artificial_stress
+  bool stress_diffusion = false;     // stress.diffusion > 0: deriv.stress_diffusion
+  bool gradient_correction = false;  // stress.gradient_correction: deriv.gradient_moment
 };
 
 // What an integrator carries from one step to the next besides the particle fields, by name
@@ -73,6 +77,8 @@ struct StepFields {
     for (auto& v : deriv.velocity_gradient) f(v);
     if (o.stress_diffusion)
       for (auto& v : deriv.stress_diffusion) f(v);
+    if (o.gradient_correction)
+      for (auto& v : deriv.gradient_moment) f(v);
     f(pressure);
     f(inv_rho2);
     if (o.summation) f(wall_density);

@@ -59,6 +59,7 @@ class CoulombWall {
     double nx = 0, ny = 0, nz = 0;  // -sum over walls of V_j grad_i W_ij
   };
   static constexpr bool kPairReactions = false;
+  static constexpr bool kWallsInVelocityGradient = false;
 
   void resize(std::size_t n) {
     for (auto* v : {&push_, &nx_, &ny_, &nz_, &load_, &weight_, &capacity_, &normal_load_,

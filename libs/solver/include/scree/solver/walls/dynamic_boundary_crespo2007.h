@@ -30,6 +30,7 @@ class DynamicBoundary_Crespo2007 {
   }
   void endOwner(Owner&, PairSums&, const WallOwner&) {}
   static constexpr bool kPairReactions = true;
+  static constexpr bool kWallsInVelocityGradient = false;
   template <class Kernel>
   void afterPass(const WallPassContext&, const Kernel&) {}
   template <class Kernel>

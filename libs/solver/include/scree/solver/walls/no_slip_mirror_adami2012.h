@@ -38,6 +38,7 @@ class NoSlipMirror_Adami2012 {
   }
   void endOwner(Owner&, PairSums&, const WallOwner&) {}
   static constexpr bool kPairReactions = true;
+  static constexpr bool kWallsInVelocityGradient = true;  // the mirrored velocity, wallStress
   template <class Kernel>
   void afterPass(const WallPassContext&, const Kernel&) {}
   template <class Kernel>

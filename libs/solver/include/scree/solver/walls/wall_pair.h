@@ -74,6 +74,9 @@ concept WallModelType = requires(W w, const W cw, typename W::Owner o, PairSums 
   {cw.wallForce(o, sum, f, p, CubicSpline(1.0))};  // the last argument: the kernel
   {w.endOwner(o, sum, owner)};
   { W::kPairReactions } -> std::convertible_to<bool>;  // the loop gives walls the reactions
+  // wallStress adds the wall pairs to the velocity gradient (the kernel gradient correction's
+  // moment then takes them too: RunParameters::gradient_correction)
+  { W::kWallsInVelocityGradient } -> std::convertible_to<bool>;
   {w.afterPass(std::declval<const WallPassContext&>(), CubicSpline(1.0))};
   {w.kick(std::uint32_t{}, 0.0, v, v, v)};                            // after v += dt a
   { cw.normalPush(std::uint32_t{}) } -> std::convertible_to<double>;  // per unit mass, >= 0
