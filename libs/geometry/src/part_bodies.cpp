@@ -37,25 +37,29 @@ ThinnestBody thinnestBody(const std::vector<LatticePoint>& points, double spacin
     const auto& p = points[i].position;
     grid[key(cell(p[0]), cell(p[1]), cell(p[2]))].push_back(i);
   }
-  std::vector<std::size_t> parent(points.size());
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  // Every later point j of the cells within `cells` of point i's, with their squared distance.
+  auto forLaterNear = [&](std::size_t i, long cells, auto&& visit) {
     const auto& p = points[i].position;
     const long ci = cell(p[0]), cj = cell(p[1]), ck = cell(p[2]);
-    for (long dk = -1; dk <= 1; ++dk)
-      for (long dj = -1; dj <= 1; ++dj)
-        for (long di = -1; di <= 1; ++di) {
+    for (long dk = -cells; dk <= cells; ++dk)
+      for (long dj = -cells; dj <= cells; ++dj)
+        for (long di = -cells; di <= cells; ++di) {
           const auto it = grid.find(key(ci + di, cj + dj, ck + dk));
           if (it == grid.end()) continue;
           for (const std::size_t j : it->second) {
             if (j <= i) continue;
             const auto& q = points[j].position;
-            const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-                              (p[2] - q[2]) * (p[2] - q[2]);
-            if (d2 <= reach * reach) parent[findRoot(parent, i)] = findRoot(parent, j);
+            visit(j, (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                         (p[2] - q[2]) * (p[2] - q[2]));
           }
         }
-  }
+  };
+  std::vector<std::size_t> parent(points.size());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  for (std::size_t i = 0; i < points.size(); ++i)
+    forLaterNear(i, 1, [&](std::size_t j, double d2) {
+      if (d2 <= reach * reach) parent[findRoot(parent, i)] = findRoot(parent, j);
+    });
   // The narrowest gap between different bodies: the closest pair of their particles within 3
   // spacings (two cells of the grid each way); none to look for in a single body.
   std::size_t roots = 0;
@@ -63,26 +67,14 @@ ThinnestBody thinnestBody(const std::vector<LatticePoint>& points, double spacin
   const double gap_reach = 3 * spacing * (1 + 1e-9);  // 3 spacings on the lattice included
   double closest2 = gap_reach * gap_reach;
   for (std::size_t i = 0; i < points.size() && roots > 1; ++i) {
-    const auto& p = points[i].position;
-    const long ci = cell(p[0]), cj = cell(p[1]), ck = cell(p[2]);
     const std::size_t body = findRoot(parent, i);
-    for (long dk = -2; dk <= 2; ++dk)
-      for (long dj = -2; dj <= 2; ++dj)
-        for (long di = -2; di <= 2; ++di) {
-          const auto it = grid.find(key(ci + di, cj + dj, ck + dk));
-          if (it == grid.end()) continue;
-          for (const std::size_t j : it->second) {
-            if (j <= i || findRoot(parent, j) == body) continue;
-            const auto& q = points[j].position;
-            const double d2 = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
-                              (p[2] - q[2]) * (p[2] - q[2]);
-            if (d2 < closest2) {
-              closest2 = d2;
-              out.narrowest_gap = std::sqrt(d2) - spacing;
-              for (int a = 0; a < 3; ++a) out.gap_at[a] = 0.5 * (p[a] + q[a]);
-            }
-          }
-        }
+    forLaterNear(i, 2, [&](std::size_t j, double d2) {
+      if (d2 >= closest2 || findRoot(parent, j) == body) return;
+      closest2 = d2;
+      out.narrowest_gap = std::sqrt(d2) - spacing;
+      const auto &p = points[i].position, &q = points[j].position;
+      for (int a = 0; a < 3; ++a) out.gap_at[a] = 0.5 * (p[a] + q[a]);
+    });
   }
   // Per body: its extent along each of 13 lattice directions (axes, face and body diagonals)
   // and along its own thinnest principal axis (a body tilted off the lattice, as sand in a
