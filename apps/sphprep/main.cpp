@@ -98,7 +98,7 @@ void resolutionWarnings(const scree::geometry::BuiltScene& scene, const scree::R
                        fmt("%.3g", t.extent / kMinParticlesAcross) + " m or less resolves it");
     // Pieces of the mesh that the particles join: the gaps between them (or some of them)
     // are closed at this dp, whatever their faces' place on the lattice.
-    if (part.mesh_pieces > t.bodies)
+    if (part.piecesJoined())
       scree::log::warn(what + ": its mesh has " + std::to_string(part.mesh_pieces) +
                        " separate pieces but its particles make " + std::to_string(t.bodies) +
                        " bodies (centres within 1.5 dp joined): gaps between pieces are closed "
@@ -136,8 +136,7 @@ void writePrepJson(const std::filesystem::path& path, const scree::geometry::Bui
   json parts = json::array();
   bool resolved = true;  // every piece of every mesh a body of its own
   for (const auto& part : scene.parts) {
-    if (part.mesh_pieces > 0 && part.thinnest.bodies > 0 && part.mesh_pieces > part.thinnest.bodies)
-      resolved = false;
+    resolved = resolved && !part.piecesJoined();
     json j{{"name", part.name},
            {"kind", part.kind},
            {"particles", part.particles},

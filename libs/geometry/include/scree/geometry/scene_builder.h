@@ -47,6 +47,11 @@ struct PartSummary {
   // their `layers` by design.
   ThinnestBody thinnest;
   std::size_t mesh_pieces = 0;  // a mesh part's connected pieces (MeshCheck::shells); 0: none
+  // A solid whose mesh's separate pieces its particles join into fewer bodies: gaps between
+  // pieces closed at this dp (sphprep's warning, prep.json's geometry_resolved).
+  bool piecesJoined() const {
+    return mesh_pieces > 0 && thinnest.bodies > 0 && mesh_pieces > thinnest.bodies;
+  }
 };
 
 // The closest approach of two different walls: their particles' distance less the dp that
