@@ -2,6 +2,7 @@ add_library(scree_core
   src/config.cpp
   src/error.cpp
   src/log.cpp
+  src/mirror_images.cpp
   src/models.cpp
   src/particle_set.cpp
   src/run_parameters.cpp

@@ -11,6 +11,7 @@ add_library(scree_geometry
   src/mesh_check.cpp # CGAL (Polygon Mesh Processing)
   src/mesh_query.cpp # CGAL (AABB tree)
   src/mesh_parts.cpp
+  src/symmetry.cpp
 )
 add_library(scree::geometry ALIAS scree_geometry)
 target_include_directories(scree_geometry PUBLIC include)

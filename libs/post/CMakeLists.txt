@@ -25,6 +25,7 @@ add_library(scree_post
   src/slope_surface.cpp
   src/slope_report.cpp
   src/slope_setup.cpp
+  src/symmetry_unfold.cpp
 )
 add_library(scree::post ALIAS scree_post)
 target_include_directories(scree_post PUBLIC include)

@@ -5,6 +5,7 @@ add_library(scree_solver
   src/neighbour_list.cpp
   src/solver.cpp
   src/solver_guards.cpp
+  src/solver_mirror.cpp
 )
 add_library(scree::solver ALIAS scree_solver)
 target_include_directories(scree_solver PUBLIC include)

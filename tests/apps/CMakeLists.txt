@@ -225,6 +225,25 @@ add_test(NAME apps.sphrun.kill_and_resume_bit_identical_leapfrog
 set_tests_properties(apps.sphrun.kill_and_resume_bit_identical_leapfrog
                      PROPERTIES LABELS unit TIMEOUT 300)
 
+# Symmetry planes (issue 18): the column's quarter (symmetry: keep +x, keep +y) against the
+# whole column, through the pipeline (symmetry.sh says what it asserts), and a quarter run
+# killed and resumed, bit-identical (its mirror images are made afresh at each sort).
+file(READ ${case_file} whole_column_text)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${case_file})
+set(quarter_column ${CMAKE_CURRENT_BINARY_DIR}/quarter_column.yaml)
+file(WRITE ${quarter_column}
+     "${whole_column_text}\nsymmetry:\n  - {keep: +x}\n  - {keep: +y}\n")
+add_test(NAME apps.pipeline.quarter_column_equals_the_whole
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/symmetry.sh $<TARGET_FILE_DIR:sphrun>
+                 ${case_file} ${quarter_column} ${work}/symmetry)
+set_tests_properties(apps.pipeline.quarter_column_equals_the_whole
+                     PROPERTIES LABELS reference TIMEOUT 300)
+add_test(NAME apps.sphrun.kill_and_resume_bit_identical_quarter
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE_DIR:sphrun>
+                 ${quarter_column} ${work}/kill_resume_quarter dp=0.01)
+set_tests_properties(apps.sphrun.kill_and_resume_bit_identical_quarter
+                     PROPERTIES LABELS unit TIMEOUT 300)
+
 # The wall loads as a time series (issue 14): rows per load interval, the momentum balance
 # against the frames, and a run stopped by --max-steps and resumed writes the same loads.csv.
 add_test(NAME apps.sphrun.loads_series

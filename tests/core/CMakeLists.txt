@@ -3,6 +3,7 @@ add_executable(core_tests
   config_test.cpp
   fuzz_regressions_test.cpp
   overrides_test.cpp
+  mirror_images_test.cpp
   particle_set_test.cpp
   run_parameters_test.cpp
   units_test.cpp

@@ -10,6 +10,7 @@ add_executable(geometry_tests
   part_bodies_test.cpp
   particle_budget_test.cpp
   geo_parameters_test.cpp
+  symmetry_test.cpp
 )
 target_link_libraries(geometry_tests PRIVATE scree::geometry scree::core scree::solver scree_warnings
                                              GTest::gmock GTest::gtest_main)

@@ -8,6 +8,7 @@ add_executable(post_tests
   slope_metrics_test.cpp
   slope_pipeline_test.cpp
   slope_surface_test.cpp
+  symmetry_unfold_test.cpp
 )
 target_link_libraries(post_tests
   PRIVATE scree::post scree::io scree_warnings nlohmann_json::nlohmann_json GTest::gtest_main)

@@ -8,6 +8,7 @@ add_executable(solver_tests
   kernels_test.cpp
   materials_test.cpp
   memory_account_test.cpp
+  mirror_test.cpp
   pair_symmetry_test.cpp
   solver_physics_test.cpp
   stress_diffusion_test.cpp

@@ -231,6 +231,12 @@ std::string toJson(const RunParameters& p) {
       {"wall_names", p.wall_names},
       {"wall_friction_angles", p.wall_friction_angles},
   };
+  if (!p.symmetry_planes.empty()) {
+    json planes = json::array();
+    for (const auto& s : p.symmetry_planes)
+      planes.push_back({{"axis", s.axis}, {"position", s.position}, {"side", s.side}});
+    j["symmetry_planes"] = planes;
+  }
   return j.dump(1);
 }
 
@@ -305,6 +311,16 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
       throw FormatError(file, "run parameters: wall_friction_angles has " +
                                   std::to_string(p.wall_friction_angles.size()) + " entries for " +
                                   std::to_string(p.wall_names.size()) + " walls");
+    if (j.contains("symmetry_planes"))
+      for (const auto& s : j.at("symmetry_planes")) {
+        SymmetryPlane plane{s.at("axis").get<int>(), s.at("position").get<double>(),
+                            s.at("side").get<int>()};
+        if (plane.axis < 0 || plane.axis > 2 || (plane.side != 1 && plane.side != -1))
+          throw FormatError(file, "run parameters: a symmetry plane has axis " +
+                                      std::to_string(plane.axis) + " and side " +
+                                      std::to_string(plane.side) + " (axis 0-2, side +1 or -1)");
+        p.symmetry_planes.push_back(plane);
+      }
   } catch (const json::exception& e) {
     throw FormatError(file, std::string("run parameters are unreadable: ") + e.what());
   }

@@ -13,6 +13,7 @@
 #include "scree/geometry/mesh_parts.h"
 #include "scree/geometry/nearest_points.h"
 #include "scree/geometry/primitives.h"
+#include "scree/geometry/symmetry.h"
 
 namespace scree::geometry {
 namespace {
@@ -116,6 +117,9 @@ struct PendingFill {
   Lattice lattice;
   std::optional<double> total_mass;
   std::vector<std::string> details;
+  // The share of the fill's lattice points on the simulated side of the symmetry planes: a
+  // fill given its total mass gets that share of it.
+  double kept_fraction = 1.0;
 };
 
 // Removes the sand closer than `clearance` to any wall particle: such sand sits inside the
@@ -135,6 +139,32 @@ std::vector<std::size_t> removeSandInWalls(std::vector<PendingFill>& fills,
     removed[f] = before - fills[f].points.size();
   }
   return removed;
+}
+
+struct PendingWall {
+  std::vector<LatticePoint> points;
+  int id;
+};
+
+// The walls on the simulated side of the symmetry planes and within three supports of them
+// behind (what the sand's mirror images, two supports deep, can see: geometry/symmetry.h).
+void cutWallsToSimulatedSide(const ConfigNode& root, const RunParameters& params,
+                             std::vector<PendingWall>& walls,
+                             std::vector<PartSummary>& wall_parts) {
+  const double dp = params.particle_spacing;
+  const double depth = kSymmetryWallDepthSupports * params.kernelSupportRadius();
+  // The loads of mirrored walls are the real sand's reactions (sphpost doubles them), which the
+  // Coulomb walls write apart from their mirror images' (walls/coulomb_wall.h).
+  if (params.boundary_model != WallModel::coulomb)
+    root.fail("symmetry", "symmetry planes need 'boundary: {model: coulomb}' (the " +
+                              std::string(nameOf(params.boundary_model)) +
+                              " walls' loads would count the mirror images' reactions)");
+  const double m = params.material.density * dp * dp * dp;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    cutToSimulatedSide(walls[w].points, params.symmetry_planes, depth);
+    wall_parts[w].particles = walls[w].points.size();
+    wall_parts[w].mass = m * static_cast<double>(walls[w].points.size());
+  }
 }
 
 }  // namespace
@@ -157,7 +187,7 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
   std::vector<PendingFill> fills;
   std::vector<MeshPartReport> fill_reports;
   for (const ConfigNode& f : root.list("fills")) {
-    PendingFill fill{f, {}, {}, {}, {}, {}};
+    PendingFill fill{f, {}, {}, {}, {}, {}, 1.0};
     fill.name = f.string("name", "fill" + std::to_string(fills.size()));
     MeshPartReport mesh_report;
     const bool mesh = isMeshPart(f);
@@ -199,10 +229,23 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
     fills.push_back(std::move(fill));
   }
 
-  struct PendingWall {
-    std::vector<LatticePoint> points;
-    int id;
-  };
+  // Mirror planes: the sand behind them is left out.
+  params.symmetry_planes = parseSymmetry(root, dp);
+  for (auto& fill : fills) {
+    if (params.symmetry_planes.empty()) break;
+    if (fill.lattice.packing == Packing::hcp)
+      fill.node.fail("packing",
+                     "a symmetry plane mirrors the cubic lattice only: give this fill "
+                     "'packing: cubic' or leave out symmetry:");
+    const double before = static_cast<double>(fill.points.size());
+    cutToSimulatedSide(fill.points, params.symmetry_planes, 0.0);
+    fill.kept_fraction = static_cast<double>(fill.points.size()) / before;
+    if (fill.points.empty())
+      fill.node.fail("shape", "the fill '" + fill.name +
+                                  "' lies wholly behind the symmetry planes: change their "
+                                  "'keep' side");
+  }
+
   std::vector<PendingWall> walls;
   std::vector<PartSummary> wall_parts;
   if (root.has("walls")) {
@@ -267,6 +310,8 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
     }
   }
 
+  if (!params.symmetry_planes.empty()) cutWallsToSimulatedSide(root, params, walls, wall_parts);
+
   // Sand inside a wall's layers: closer to a wall particle than half the spacing (on one
   // lattice sand and walls are dp apart or at one place).
   {
@@ -295,7 +340,8 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
   double zmin = std::numeric_limits<double>::max(), zmax = std::numeric_limits<double>::lowest();
   for (auto& fill : fills) {
     const double n = static_cast<double>(fill.points.size());
-    const double m = fill.total_mass ? *fill.total_mass / n : rho0 * fill.lattice.volumePerSite();
+    const double m = fill.total_mass ? *fill.total_mass * fill.kept_fraction / n
+                                     : rho0 * fill.lattice.volumePerSite();
     scene.fill_ranges.push_back({fill.name, scene.particles.size(), fill.points.size(),
                                  fill.node.choice("initial_stress", InitialStress::geostatic),
                                  fill.node.number("k0", -1.0, Bounds::closed(-1.0, 1.0)),

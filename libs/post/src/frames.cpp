@@ -7,6 +7,7 @@
 
 #include "scree/core/error.h"
 #include "scree/io/loads.h"
+#include "scree/post/symmetry_unfold.h"
 
 namespace scree::post {
 
@@ -19,7 +20,8 @@ void forEachFrame(const std::string& folder,
   double last_time = 0;
   std::string last_file;
   for (std::size_t k = 0; k < files.size(); ++k) {
-    const io::Frame frame = io::readFrame(files[k]);
+    io::Frame frame = io::readFrame(files[k]);
+    unfoldSymmetry(frame.params, frame.particles);  // a run of one side: the whole scene
     if (k == 0) {
       first_hash = frame.params.case_hash;
       first_name = frame.params.case_name;
@@ -94,16 +96,20 @@ SlopeFlowResult analyseSlopeFlow(const std::string& folder, const std::string& p
           // The wall loads sphrun writes beside the frames: the peaks between frames.
           const std::string loads = (std::filesystem::path(folder) / io::kLoadsCsv).string();
           std::error_code ec;
-          if (std::filesystem::is_regular_file(loads, ec))
-            analysis->setLoads(io::readLoadSeries(loads), loads);
+          if (std::filesystem::is_regular_file(loads, ec)) {
+            io::LoadSeries series = io::readLoadSeries(loads);
+            unfoldSymmetry(frame.params, series);
+            analysis->setLoads(std::move(series), loads);
+          }
           analysis->setRestHold(rest_hold);
           if (!scene_file.empty()) {
-            const io::Scene scene = io::readScene(scene_file);
+            io::Scene scene = io::readScene(scene_file);
             if (scene.params.case_hash != frame.params.case_hash)
               throw Error("the scene file " + scene_file + " (case '" + scene.params.case_name +
                           "', hash " + scene.params.case_hash + ") is not of the frames' case (" +
                           path + ": case '" + frame.params.case_name + "', hash " +
                           frame.params.case_hash + "); pass the run's own scene.h5");
+            unfoldSymmetry(scene.params, scene.particles);
             analysis->setWallNormals(scene.particles, scene_file);
           }
         }

@@ -59,6 +59,7 @@ Solver::Solver(const RunParameters& params, ParticleSet& particles)
           "artificial_stress: the kernel is zero at one spacing dp: raise kernel.h_over_dp");
     artificial_epsilon_ = params_.artificial_stress_epsilon;
   }
+  if (!params_.symmetry_planes.empty()) declareMirrorImages();
   // The integrator's own per-particle fields (kept where a checkpoint brought them back).
   std::visit([&](auto& integrator) { integrator.declareFields(particles_); }, integrator_);
   resizeScratch();
@@ -119,7 +120,8 @@ WallPassContext Solver::wallPassContext(const State& s) const {
           s.z,
           particles_.f64(field::kMass).data(),
           particles_.i32(field::kWallId).data(),
-          support_ * support_};
+          support_ * support_,
+          params_.symmetry_planes.empty() ? nullptr : image_.data()};
 }
 
 void Solver::writeWallReactions() {
@@ -135,6 +137,7 @@ void Solver::writeWallReactions() {
 
 void Solver::sortParticles() {
   derivatives_current_ = false;
+  if (!params_.symmetry_planes.empty()) makeMirrorImages();
   grid_.build(particles_.f64(field::kPosition, 0), particles_.f64(field::kPosition, 1),
               particles_.f64(field::kPosition, 2), cell_size_);
   particles_.permute(grid_.sortedOrder());
@@ -177,6 +180,7 @@ void Solver::sortParticles() {
       [&](std::uint32_t owner, std::uint32_t j) {
         return j != owner && (kind[j] != kSand || j > owner);
       });
+  if (!params_.symmetry_planes.empty()) findImageSources();
   neighbours_.colour(active_);
   if (summation_) std::visit([&](const auto& kernel) { sumWallDensities(kernel); }, kernel_);
   lists_current_ = true;
@@ -225,7 +229,7 @@ double Solver::stableTimeStep(const State& s, const Derivatives& d) {
 #pragma omp parallel for schedule(static) reduction(max : vmax2, amax2) reduction(+ : ke)
   for (std::int64_t a = 0; a < na; ++a) {
     const std::int64_t i = active_[static_cast<std::size_t>(a)];
-    if (fields_.kind[i] != kSand) continue;
+    if (fields_.kind[i] != kSand || (!image_.empty() && image_[i])) continue;
     const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
     const double a2 = d.ax[i] * d.ax[i] + d.ay[i] * d.ay[i] + d.az[i] * d.az[i];
     vmax2 = std::max(vmax2, v2);
@@ -277,6 +281,7 @@ void Solver::step() {
         integrator.advance(physics);
       },
       kernel_, wall_, integrator_);
+  if (!images_.empty()) refreshMirrorImages(currentState());  // frames see exact images
   const double t2 = wallSeconds();
   phases_.integrate += t2 - t1 - (phases_.forces + phases_.stress - evaluations0);
   checkGuards();

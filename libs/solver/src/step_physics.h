@@ -37,7 +37,11 @@ class StepPhysics {
   // pair needs, the pair pass (pair_pass.h) and gravity.
   void evaluate(const State& st) {
     const double t0 = wallSeconds();
-    if (s_.summation_) s_.sumDensity(kernel_, st);
+    s_.refreshMirrorImages(st);
+    if (s_.summation_) {
+      s_.sumDensity(kernel_, st);
+      s_.refreshMirrorImages(st);  // an image's density is its particle's, not its own sum
+    }
     const double t1 = wallSeconds();
     s_.prepareStress(st);
     const double t2 = wallSeconds();

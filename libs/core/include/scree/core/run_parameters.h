@@ -26,6 +26,15 @@ struct MaterialParameters {
   double shearModulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
 };
 
+// A mirror plane of the scene (symmetry: section): the plane x_axis = position. Only the
+// half on the side `side` (+1: x_axis > position, -1: below) is simulated; the plane is a
+// frictionless wall, and sphpost mirrors the frames and loads back to the whole scene.
+struct SymmetryPlane {
+  int axis = 0;         // 0 x, 1 y, 2 z
+  double position = 0;  // m
+  int side = 1;         // +1 or -1
+};
+
 struct RunParameters {
   std::string case_name;
   std::string case_hash;  // hash of the case text with overrides
@@ -140,6 +149,8 @@ struct RunParameters {
   double rest_speed = 0.005;  // m/s
 
   std::vector<std::string> wall_names;
+  // Mirror planes (set by sphprep from symmetry:); empty: the scene is simulated whole.
+  std::vector<SymmetryPlane> symmetry_planes;
 
   double kernelSupportRadius() const;  // the kernel's support (models.h) at h
   double smoothingLength() const { return smoothing_ratio * particle_spacing; }

@@ -113,6 +113,12 @@ class Solver {
   int wallBehind(std::int64_t i) const;
   void warnOnce(GuardKind kind, long count, const GuardError& first);
   void removeOutside();
+  // Symmetry planes (solver_mirror.cpp): the mirror images of the sand within the lists'
+  // reach of a plane, made at each sort, and their state refreshed from their particles'.
+  void declareMirrorImages();
+  void makeMirrorImages();
+  void findImageSources();
+  void refreshMirrorImages(const State& s);
   void resizeScratch();                            // to particles_.size()
   void prepareStress(const State& s);              // pressure and inv_rho2
   double pressureOf(double rho, bool sand) const;  // equation of state, cut
@@ -160,6 +166,10 @@ class Solver {
   std::vector<std::int32_t>
       crossed_ids_;  // sorted ids of the grains counted in wall_crossing_grains
   std::array<long, 5> warnings_printed_{};  // per GuardKind, from kNotFinite
+  // Mirror images after the last sort: their indices, each one's real particle, the planes
+  // it is mirrored across (bit k: plane k), and per particle 1 for an image.
+  std::vector<std::uint32_t> images_, image_source_;
+  std::vector<std::uint8_t> image_mask_, image_;
 };
 
 }  // namespace scree::solver

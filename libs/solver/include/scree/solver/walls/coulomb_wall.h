@@ -173,7 +173,7 @@ class CoulombWall {
       }
       c.lists.forEachOwnerColoured([&](std::uint32_t a) {
         const std::uint32_t i = c.active[a];
-        if (c.kind[i] != kSand) return;
+        if (c.kind[i] != kSand || (c.image && c.image[i])) return;
         const double total = forEachWall(c, kernel, i, [](std::uint32_t, double) {});
         if (!(total > 0)) return;
         const double fx = push_[i] * nx_[i] + friction_x_[i];

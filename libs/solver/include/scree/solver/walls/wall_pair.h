@@ -59,6 +59,9 @@ struct WallPassContext {
   const double* mass;
   const std::int32_t* wall_id;
   double r2max;  // support^2
+  // Per particle, 1 for a mirror image of the sand across a symmetry plane (a ghost: its
+  // reactions are its real particle's mirrored, not loads of their own); null without planes.
+  const std::uint8_t* image = nullptr;
 };
 
 template <class W>

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// Mirror planes (the case's symmetry: section). A scene symmetric about a coordinate plane
+// is simulated on one side of it: sand on the other side is left out, and walls there are
+// kept only within kSymmetryWallDepthSupports kernel supports of the plane (the floor and a
+// stake cut by the plane stay whole where the sand and its images can see them). The solver
+// gives the sand within two supports of a plane its mirror images (ghost particles, Libersky et al.
+// 1993: position, velocity and stress reflected, Solver::makeMirrorImages), so the plane is an
+// exact mirror: no flow across it, no shear on it. sphpost mirrors frames and loads back to the
+// whole scene (post::unfoldSymmetry).
+//
+//   symmetry:
+//     - keep: +x      # the half simulated: +x (x above the plane) or -x; +y, -y, +z, -z
+//       at: 0 m       # the plane's coordinate on that axis (default 0), a multiple of dp
+#include <string>
+#include <vector>
+
+#include "scree/core/config.h"
+#include "scree/core/run_parameters.h"
+#include "scree/geometry/mesh.h"
+#include "scree/geometry/primitives.h"
+
+namespace scree::geometry {
+
+// Walls behind a plane are kept this many kernel supports deep (with a tenth to spare for the
+// neighbour lists' skin): the solver's images reach two supports behind it, and a wall's
+// state (a Coulomb wall's load, a wall's density) is summed over one support more.
+inline constexpr double kSymmetryWallDepthSupports = 3.3;
+
+// The planes of root's symmetry: list (empty without one). Errors name the entry's key: a
+// `keep` that is not an axis, two planes on one axis, a plane off the lattice's mid-planes.
+std::vector<SymmetryPlane> parseSymmetry(const ConfigNode& root, double dp);
+
+// Signed distance of p from the plane, positive on the simulated side.
+double sideDistance(const SymmetryPlane& plane, const Vec3& p);
+
+// Leaves out the points farther than `depth` behind any plane (depth 0: every point behind).
+void cutToSimulatedSide(std::vector<LatticePoint>& points, const std::vector<SymmetryPlane>& planes,
+                        double depth);
+
+}  // namespace scree::geometry

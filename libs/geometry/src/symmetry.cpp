@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "scree/geometry/symmetry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scree/core/error.h"
+
+namespace scree::geometry {
+namespace {
+
+constexpr const char* kAxisNames[] = {"x", "y", "z"};
+
+}  // namespace
+
+std::vector<SymmetryPlane> parseSymmetry(const ConfigNode& root, double dp) {
+  std::vector<SymmetryPlane> planes;
+  if (!root.has("symmetry")) return planes;
+  for (const ConfigNode& entry : root.list("symmetry")) {
+    const std::string keep = entry.string("keep");
+    SymmetryPlane plane;
+    bool known = false;
+    for (int a = 0; a < 3; ++a)
+      for (const int side : {1, -1})
+        if (keep == std::string(side > 0 ? "+" : "-") + kAxisNames[a]) {
+          plane.axis = a, plane.side = side, known = true;
+        }
+    if (!known)
+      entry.fail("keep", "'" + keep +
+                             "' is not a half-space: give +x or -x (the side of the plane that "
+                             "is simulated), +y, -y, +z or -z");
+    plane.position = entry.quantity("at", dim::kLength, 0.0, Bounds{});
+    // The lattice's sites are at (i + 1/2) dp: a plane at a multiple of dp lies midway
+    // between two of its layers, so the half kept mirrors the whole.
+    const double steps = plane.position / dp;
+    if (std::abs(steps - std::round(steps)) > 1e-6) {
+      char buf[300];
+      std::snprintf(buf, sizeof buf,
+                    "the plane %s = %.6g m cuts through a layer of the particle lattice "
+                    "(sites at (i + 1/2) dp, dp %.6g m): put it at a multiple of dp, %.6g or "
+                    "%.6g m, so that the half simulated mirrors the whole",
+                    kAxisNames[plane.axis], plane.position, dp, std::floor(steps) * dp,
+                    std::ceil(steps) * dp);
+      entry.fail("at", buf);
+    }
+    for (const auto& other : planes)
+      if (other.axis == plane.axis)
+        entry.fail("keep", std::string("a second plane across ") + kAxisNames[plane.axis] +
+                               ": one mirror plane per axis");
+    planes.push_back(plane);
+  }
+  return planes;
+}
+
+double sideDistance(const SymmetryPlane& plane, const Vec3& p) {
+  return plane.side * (p[static_cast<std::size_t>(plane.axis)] - plane.position);
+}
+
+void cutToSimulatedSide(std::vector<LatticePoint>& points, const std::vector<SymmetryPlane>& planes,
+                        double depth) {
+  if (planes.empty()) return;
+  const double eps = 1e-9 * std::max(depth, 1e-3);
+  std::erase_if(points, [&](const LatticePoint& p) {
+    for (const auto& plane : planes)
+      if (sideDistance(plane, p.position) < -depth - eps) return true;
+    return false;
+  });
+}
+
+}  // namespace scree::geometry

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "scree/post/symmetry_unfold.h"
+
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+#include "scree/core/mirror_images.h"
+
+namespace scree::post {
+
+void unfoldSymmetry(const RunParameters& params, ParticleSet& particles) {
+  if (params.symmetry_planes.empty()) return;
+  if (particles.hasField(field::kMirrorOf)) {
+    const auto mirror_of = particles.i32(field::kMirrorOf);
+    std::vector<std::uint32_t> real;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      if (mirror_of[i] < 0) real.push_back(static_cast<std::uint32_t>(i));
+    particles.keep(real);
+  }
+  for (std::size_t k = 0; k < params.symmetry_planes.size(); ++k) {
+    std::vector<std::uint32_t> all(particles.size());
+    std::iota(all.begin(), all.end(), 0u);
+    appendMirrorImages(particles, all, params.symmetry_planes, k);
+  }
+}
+
+void unfoldSymmetry(const RunParameters& params, io::LoadSeries& loads) {
+  for (auto& row : loads.force)
+    for (auto& f : row)
+      for (const auto& plane : params.symmetry_planes)
+        for (int c = 0; c < 3; ++c)
+          f[static_cast<std::size_t>(c)] =
+              c == plane.axis ? 0.0 : 2.0 * f[static_cast<std::size_t>(c)];
+}
+
+}  // namespace scree::post

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: Apache-2.0
+// Symmetry planes: ghost particles (Libersky, Petschek, Carney, Hipp & Allahdadi 1993, J.
+// Comput. Phys. 109, 67, their mirror boundary). The sand within two supports of a plane
+// (kMirrorBandRadii) gets a mirror image across it, made at each sort (images of images across a
+// second plane give a quarter scene its corner); an image takes part in every pass as sand,
+// and before each evaluation its state is its particle's reflected (position, velocity,
+// stress; density copied), so each real particle's sums are those of the whole scene. What an
+// image's own sums come to is never used: the integrator steps it, and the next refresh
+// overwrites it. The lists stay valid as long as the real particles' do (an image moves as
+// far as its particle).
+#include <algorithm>
+
+#include "scree/core/error.h"
+#include "scree/core/mirror_images.h"
+#include "scree/solver/solver.h"
+
+namespace scree::solver {
+namespace {
+
+// The band of sand given images, in list radii (support x (1 + skin)) from the plane.
+constexpr double kMirrorBandRadii = 2.0;
+
+}  // namespace
+
+void Solver::declareMirrorImages() {
+  if (params_.symmetry_planes.size() > 3) throw Error("solver: more than three symmetry planes");
+  if (particles_.hasField(field::kMirrorOf)) return;  // a checkpoint brought them back
+  particles_.addField({std::string(field::kMirrorOf), FieldType::Int32, 1, "", true, true});
+  const auto mirror_of = particles_.i32(field::kMirrorOf);
+  std::fill(mirror_of.begin(), mirror_of.end(), -1);
+}
+
+void Solver::makeMirrorImages() {
+  const auto& planes = params_.symmetry_planes;
+  {
+    const auto mirror_of = particles_.i32(field::kMirrorOf);
+    std::vector<std::uint32_t> real;
+    real.reserve(particles_.size());
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      if (mirror_of[i] < 0) real.push_back(static_cast<std::uint32_t>(i));
+    if (real.size() != particles_.size()) particles_.keep(real);
+  }
+  // A grain that crossed a plane (pressed through by its images) is replaced by its image,
+  // which is on the simulated side: the same grain of the whole scene.
+  const auto kind = particles_.i32(field::kKind);
+  for (const auto& plane : planes) {
+    auto coord = particles_.f64(field::kPosition, plane.axis);
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      if (kind[i] != kSand || plane.side * (coord[i] - plane.position) >= 0) continue;
+      for (const auto& spec : particles_.fields()) {
+        if (spec.type != FieldType::Float64) continue;
+        for (int c = 0; c < spec.components; ++c) {
+          auto v = particles_.f64(spec.name, c);
+          if (spec.name == field::kPosition && c == plane.axis)
+            v[i] = 2.0 * plane.position - v[i];
+          else
+            v[i] *= mirrorSign(spec.components, c, plane.axis);
+        }
+      }
+    }
+  }
+  // Images of the sand (real, and the images so far) within two list radii of each plane: a
+  // wall's state near the plane (its density, a Coulomb wall's load) is summed over the sand
+  // within its support, so the sand by the plane reads images up to two supports away.
+  const double band = kMirrorBandRadii * cell_size_;
+  for (std::size_t k = 0; k < planes.size(); ++k) {
+    const auto coord = particles_.f64(field::kPosition, planes[k].axis);
+    const auto kinds = particles_.i32(field::kKind);
+    std::vector<std::uint32_t> sources;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      if (kinds[i] == kSand && planes[k].side * (coord[i] - planes[k].position) < band)
+        sources.push_back(static_cast<std::uint32_t>(i));
+    appendMirrorImages(particles_, sources, planes, k);
+  }
+  resizeScratch();
+}
+
+void Solver::findImageSources() {
+  const std::size_t n = particles_.size();
+  const auto mirror_of = particles_.i32(field::kMirrorOf);
+  const auto id = particles_.i32(field::kId);
+  image_.assign(n, 0);
+  images_.clear();
+  image_source_.clear();
+  image_mask_.clear();
+  std::int32_t max_id = -1;
+  for (std::size_t i = 0; i < n; ++i)
+    if (mirror_of[i] < 0) max_id = std::max(max_id, id[i]);
+  std::vector<std::uint32_t> index_of(static_cast<std::size_t>(max_id + 1), ~0u);
+  for (std::size_t i = 0; i < n; ++i)
+    if (mirror_of[i] < 0) index_of[static_cast<std::size_t>(id[i])] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (mirror_of[i] < 0) continue;
+    const auto source = static_cast<std::size_t>(mirror_of[i]);
+    if (source >= index_of.size() || index_of[source] == ~0u)
+      throw Error("solver: a mirror image's particle (id " + std::to_string(mirror_of[i]) +
+                  ") is not in the scene");
+    std::uint8_t mask = 0;
+    for (std::size_t k = 0; k < params_.symmetry_planes.size(); ++k)
+      if (id[i] & mirrorIdOffset(k)) mask |= static_cast<std::uint8_t>(1u << k);
+    image_[i] = 1;
+    images_.push_back(static_cast<std::uint32_t>(i));
+    image_source_.push_back(index_of[source]);
+    image_mask_.push_back(mask);
+  }
+}
+
+void Solver::refreshMirrorImages(const State& s) {
+  if (images_.empty()) return;
+  const auto& planes = params_.symmetry_planes;
+  const auto count = static_cast<std::int64_t>(images_.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t a = 0; a < count; ++a) {
+    const std::size_t g = images_[static_cast<std::size_t>(a)];
+    const std::size_t i = image_source_[static_cast<std::size_t>(a)];
+    const std::uint8_t mask = image_mask_[static_cast<std::size_t>(a)];
+    double x[3] = {s.x[i], s.y[i], s.z[i]}, v[3] = {s.vx[i], s.vy[i], s.vz[i]};
+    double dev[6];
+    for (int c = 0; c < 6; ++c) dev[c] = s.s[c][i];
+    for (std::size_t k = 0; k < planes.size(); ++k) {
+      if (!(mask & (1u << k))) continue;
+      const int axis = planes[k].axis;
+      x[axis] = 2.0 * planes[k].position - x[axis];
+      v[axis] = -v[axis];
+      for (int c = 3; c < 6; ++c) dev[c] *= mirrorSign(6, c, axis);
+    }
+    s.x[g] = x[0], s.y[g] = x[1], s.z[g] = x[2];
+    s.vx[g] = v[0], s.vy[g] = v[1], s.vz[g] = v[2];
+    s.rho[g] = s.rho[i];
+    for (int c = 0; c < 6; ++c) s.s[c][g] = dev[c];
+  }
+}
+
+}  // namespace scree::solver

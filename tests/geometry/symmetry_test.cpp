@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: Apache-2.0
+// Symmetry planes in sphprep (geometry/symmetry.h): the sand behind a plane is left out, the
+// walls behind it kept within their layers' depth, a fill given its total mass keeps its
+// share of it, and a plane that would not mirror the lattice, or is not a half-space, is an
+// error naming the key.
+#include "scree/geometry/symmetry.h"
+#include "geometry_test_util.h"
+#include "scree/core/error.h"
+#include "scree/core/run_parameters.h"
+#include "scree/geometry/scene_builder.h"
+
+#include <gmock/gmock.h>
+
+namespace scree::geometry::test {
+namespace {
+
+using ::testing::HasSubstr;
+
+class SymmetryTest : public ScratchTest {
+ protected:
+  // The scene of a 0.2 m box of sand centred on the axis (0, 0) on a floor, at dp 0.02 m,
+  // with these lines (a symmetry: section); the InputError's message, or "".
+  std::string build(const std::string& lines, BuiltScene* out = nullptr,
+                    RunParameters* params_out = nullptr, const std::string& mass = "") {
+    const std::string text =
+        "name: t\nunits: SI\ndp: 0.02\nmaterial: {rho: 1500, E: 5e6, nu: 0.3, phi: 30}\n"
+        "time: {end: 0.01, output_interval: 0.01}\n"
+        "fills:\n  - {shape: box, min: -0.1 -0.1 0 m, max: 0.1 0.1 0.1 m" +
+        mass +
+        "}\n"
+        "walls:\n  - {shape: floor, level: 0 m, center: 0 0 0 m, radius: 0.3 m}\n" +
+        lines;
+    try {
+      const auto file = CaseFile::fromString(text, path("case.yaml"));
+      RunParameters params = parseRunParameters(file.root());
+      BuiltScene scene = buildScene(file.root(), params);
+      file.requireAllUsed();
+      if (out) *out = std::move(scene);
+      if (params_out) *params_out = params;
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  static std::size_t count(const BuiltScene& s, ParticleKind kind) {
+    std::size_t n = 0;
+    for (const auto k : s.particles.i32(field::kKind)) n += k == kind;
+    return n;
+  }
+};
+
+// 10 x 10 x 5 sites of sand; keep +x and +y: a quarter, 5 x 5 x 5, with x, y > 0; the floor
+// behind the planes only within 3.3 supports (0.1584 m at h/dp 1.2: the solver's images reach
+// two supports behind a plane, a wall's state one more).
+TEST_F(SymmetryTest, AQuarterKeepsAQuarterOfTheSandAndTheWallsTheSandCanSee) {
+  BuiltScene whole, quarter;
+  RunParameters params;
+  ASSERT_EQ(build("", &whole), "");
+  ASSERT_EQ(build("symmetry:\n  - {keep: +x}\n  - {keep: +y, at: 0 m}\n", &quarter, &params), "");
+  EXPECT_EQ(count(whole, kSand), 500u);
+  EXPECT_EQ(count(quarter, kSand), 125u);
+  ASSERT_EQ(params.symmetry_planes.size(), 2u);
+  EXPECT_EQ(params.symmetry_planes[0].axis, 0);
+  EXPECT_EQ(params.symmetry_planes[1].axis, 1);
+  EXPECT_EQ(params.symmetry_planes[1].side, 1);
+  const auto x = quarter.particles.f64(field::kPosition, 0),
+             y = quarter.particles.f64(field::kPosition, 1);
+  const auto kind = quarter.particles.i32(field::kKind);
+  double lowest_wall = 0;
+  for (std::size_t i = 0; i < quarter.particles.size(); ++i) {
+    if (kind[i] == kSand) {
+      EXPECT_GT(x[i], 0.0);
+      EXPECT_GT(y[i], 0.0);
+    } else {
+      lowest_wall = std::min({lowest_wall, x[i], y[i]});
+    }
+  }
+  const double depth = kSymmetryWallDepthSupports * 2.4 * 0.02;
+  EXPECT_GE(lowest_wall, -depth - 1e-12);
+  EXPECT_LT(lowest_wall, -depth + 0.02);  // the floor does go on behind the planes, that far
+}
+
+// mass: 15 kg over the whole box: the half on one side gets 7.5 kg, 250 particles of 0.03 kg.
+TEST_F(SymmetryTest, AFillGivenItsMassKeepsItsShare) {
+  BuiltScene half;
+  ASSERT_EQ(build("symmetry:\n  - {keep: -x}\n", &half, nullptr, ", mass: 15 kg"), "");
+  ASSERT_EQ(count(half, kSand), 250u);
+  const auto kind = half.particles.i32(field::kKind);
+  const auto mass = half.particles.f64(field::kMass);
+  double sand = 0;
+  for (std::size_t i = 0; i < half.particles.size(); ++i)
+    if (kind[i] == kSand) sand += mass[i];
+  EXPECT_NEAR(sand, 7.5, 1e-12);
+}
+
+TEST_F(SymmetryTest, APlaneThatDoesNotMirrorTheLatticeIsAnErrorNamingItsKey) {
+  EXPECT_THAT(build("symmetry:\n  - {keep: +x, at: 0.01 m}\n"),
+              AllOf(HasSubstr("key 'symmetry.0.at'"), HasSubstr("cuts through a layer"),
+                    HasSubstr("put it at a multiple of dp, 0 or 0.02 m")));
+  EXPECT_THAT(build("symmetry:\n  - {keep: x}\n"),
+              AllOf(HasSubstr("key 'symmetry.0.keep'"), HasSubstr("give +x or -x")));
+  EXPECT_THAT(build("symmetry:\n  - {keep: +y}\n  - {keep: -y}\n"),
+              AllOf(HasSubstr("key 'symmetry.1.keep'"), HasSubstr("one mirror plane per axis")));
+  EXPECT_THAT(build("boundary: {model: no_slip}\nsymmetry:\n  - {keep: +y}\n"),
+              AllOf(HasSubstr("key 'symmetry'"), HasSubstr("boundary: {model: coulomb}")));
+  EXPECT_THAT(build("symmetry:\n  - {keep: +x, at: 0.2 m}\n"),
+              HasSubstr("lies wholly behind the symmetry planes"));
+}
+
+}  // namespace
+}  // namespace scree::geometry::test
