@@ -18,7 +18,9 @@
 #include "scree/core/error.h"
 #include "scree/core/log.h"
 #include "scree/io/atomic_file.h"
+#include "scree/core/mirror_images.h"
 #include "scree/io/files.h"
+#include "scree/post/rest.h"
 #include "scree/solver/guards.h"
 #include "scree/solver/solver.h"
 
@@ -26,6 +28,24 @@ namespace scree::app {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The deposit's rest sample of a state: the 99th-percentile speed by mass of the real sand
+// (not the solver's mirror images), as sphpost reads it from the frames (post/rest.h).
+post::RestSample restSample(double time, const ParticleSet& particles) {
+  const auto kind = particles.i32(field::kKind);
+  const auto vx = particles.f64(field::kVelocity, 0), vy = particles.f64(field::kVelocity, 1),
+             vz = particles.f64(field::kVelocity, 2);
+  const auto mass = particles.f64(field::kMass);
+  const bool mirrored = particles.hasField(field::kMirrorOf);
+  std::vector<double> speed, m;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (kind[i] != kSand || (mirrored && particles.i32(field::kMirrorOf)[i] >= 0)) continue;
+    speed.push_back(std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]));
+    m.push_back(mass[i]);
+  }
+  if (speed.empty()) return {time, 0.0};
+  return {time, post::speedPercentile(speed, m, post::kRestPercentile)};
+}
 using io::FrameInfo;
 using Clock = std::chrono::steady_clock;
 
@@ -328,6 +348,21 @@ int run(const RunOptions& opt) {
     next_output += params.output_interval;
     writeCheckpoint();
   }
+  // time.stop_at_rest: the frames' rest samples so far (a resumed run reads its frames back).
+  std::vector<post::RestSample> rest_samples;
+  if (params.stop_at_rest) {
+    if (opt.resume) {
+      for (const auto& info : frames.infos())
+        rest_samples.push_back(restSample(
+            info.time, io::readFrame(frames.path(io::frameFileName(info.index))).particles));
+    } else {
+      rest_samples.push_back(restSample(solver.time(), particles));
+    }
+  }
+  const auto atRest = [&] {
+    return params.stop_at_rest &&
+           post::restOf(rest_samples, params.rest_speed, params.rest_hold).at_rest;
+  };
 
   const auto wall0 = std::chrono::steady_clock::now();
   const solver::PhaseSeconds phases0 = solver.phaseSeconds();
@@ -339,7 +374,7 @@ int run(const RunOptions& opt) {
   // accumulated sum of dt hitting an output time exactly does not skip it.
   const double tol = 1e-6 * params.output_interval;
   try {
-    while (solver.time() < params.end_time - tol) {
+    while (solver.time() < params.end_time - tol && !atRest()) {
       if (opt.max_steps >= 0 && solver.stepCount() - steps0 >= opt.max_steps) break;
       solver.step();
       loads.afterStep(solver.time(), solver.stepCount(), solver.lastStats().dt,
@@ -349,6 +384,10 @@ int run(const RunOptions& opt) {
       if (solver.time() >= next_output - tol) {
         writeFrame();
         while (next_output <= solver.time() + tol) next_output += params.output_interval;
+        if (params.stop_at_rest) {
+          rest_samples.push_back(restSample(solver.time(), particles));
+          if (atRest()) loads.finish(solver.time(), solver.stepCount());  // the last row
+        }
         writeCheckpoint();
       }
       const auto now = std::chrono::steady_clock::now();
@@ -378,6 +417,16 @@ int run(const RunOptions& opt) {
     return e.exitCode();
   }
   log::endProgress();
+  if (atRest()) {
+    const auto rest = post::restOf(rest_samples, params.rest_speed, params.rest_hold);
+    char line[300];
+    std::snprintf(line, sizeof line,
+                  "the sand has been at rest since t = %.4g s (99th-percentile speed below "
+                  "%.3g m/s for %.3g s): stopped at t = %.4g s of time.end %.4g s "
+                  "(time.stop_at_rest)",
+                  rest.since, params.rest_speed, rest.held, solver.time(), params.end_time);
+    log::info(line);
+  }
   // The last state is always a frame, so post-processing sees the end of the run.
   if (frames.infos().back().step != solver.stepCount()) {
     writeFrame();

@@ -43,8 +43,10 @@ time:
   integrator: predictor_corrector
   cfl: 0.2
   end: 1.0 s             # Lube et al.: motion stops after about 3 sqrt(H_i/g) = 0.29 s; here the
-                         # 99th-percentile speed falls below 5 mm/s at 0.78 s at dp 10 mm
+                         # 99th-percentile speed falls below 5 mm/s at 0.68 s at dp 10 mm
   output_interval: 0.02 s
+  stop_at_rest: true     # the run ends at the first frame where the deposit has been at rest for
+                         # 0.1 s (sphpost's rule): a still pile is not stepped to time.end
 
 gravity: 0 0 -9.81 m/s^2
 

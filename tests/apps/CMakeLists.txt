@@ -244,6 +244,21 @@ add_test(NAME apps.sphrun.kill_and_resume_bit_identical_quarter
 set_tests_properties(apps.sphrun.kill_and_resume_bit_identical_quarter
                      PROPERTIES LABELS unit TIMEOUT 300)
 
+# time.stop_at_rest (issue 18): the run ends where the deposit is at rest with the answer of
+# the run to time.end (stop_at_rest.sh says what it asserts), and a run killed before it
+# stops and resumed (its rest samples read back from its frames) stops at the same frame.
+add_test(NAME apps.sphrun.stops_at_rest_with_the_same_answer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stop_at_rest.sh $<TARGET_FILE_DIR:sphrun>
+                 ${case_file} ${work}/stop_at_rest)
+set_tests_properties(apps.sphrun.stops_at_rest_with_the_same_answer
+                     PROPERTIES LABELS reference TIMEOUT 300)
+add_test(NAME apps.sphrun.kill_and_resume_bit_identical_stop_at_rest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE_DIR:sphrun>
+                 ${case_file} ${work}/kill_resume_stop_at_rest time.end=1.0
+                 time.output_interval=0.02 time.stop_at_rest=true)
+set_tests_properties(apps.sphrun.kill_and_resume_bit_identical_stop_at_rest
+                     PROPERTIES LABELS unit TIMEOUT 300)
+
 # The wall loads as a time series (issue 14): rows per load interval, the momentum balance
 # against the frames, and a run stopped by --max-steps and resumed writes the same loads.csv.
 add_test(NAME apps.sphrun.loads_series

@@ -95,6 +95,8 @@ RunParameters parseRunParameters(const ConfigNode& root) {
   p.output_interval = t.quantity("output_interval", dim::kTime, Bounds::positive());
   p.load_interval =
       t.quantity("load_interval", dim::kTime, p.output_interval / 100, Bounds::nonNegative());
+  p.stop_at_rest = t.boolean("stop_at_rest", p.stop_at_rest);
+  p.rest_hold = t.quantity("rest_hold", dim::kTime, p.rest_hold, Bounds::nonNegative());
   p.gravity = root.vector3("gravity", dim::kAcceleration, p.gravity);
   const bool no_gravity = !(
       p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] + p.gravity[2] * p.gravity[2] > 0);
@@ -227,6 +229,8 @@ std::string toJson(const RunParameters& p) {
       {"density_band", p.density_band},
       {"min_time_step", p.min_time_step},
       {"rest_speed", p.rest_speed},
+      {"stop_at_rest", p.stop_at_rest},
+      {"rest_hold", p.rest_hold},
       {"guard_action", nameOf(p.guard_action)},
       {"wall_names", p.wall_names},
       {"wall_friction_angles", p.wall_friction_angles},
@@ -303,6 +307,8 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
     p.density_band = j.at("density_band");
     p.min_time_step = j.at("min_time_step");
     p.rest_speed = j.at("rest_speed");
+    p.stop_at_rest = j.value("stop_at_rest", false);
+    p.rest_hold = j.value("rest_hold", 0.1);
     // Scenes written before these keys existed: the defaults.
     p.guard_action = modelFromJson<GuardAction>(j, "guard_action", GuardAction::stop, file);
     p.wall_names = j.at("wall_names").get<std::vector<std::string>>();

@@ -147,6 +147,12 @@ struct RunParameters {
   GuardAction guard_action = GuardAction::stop;
   // Sand whose speed is below this counts as at rest (for stop time and diagnostics).
   double rest_speed = 0.005;  // m/s
+  // time.stop_at_rest: sphrun ends the run at the first frame where the deposit has been at
+  // rest for rest_hold (sphpost's rule, post/rest.h: the 99th-percentile sand speed by mass
+  // below rest_speed at every frame over that time) instead of stepping a still deposit to
+  // time.end.
+  bool stop_at_rest = false;
+  double rest_hold = 0.1;  // s (time.rest_hold; sphpost's default hold)
 
   std::vector<std::string> wall_names;
   // Mirror planes (set by sphprep from symmetry:); empty: the scene is simulated whole.
