@@ -34,6 +34,9 @@ const Metric kTopLevel[] = {
      "time from which the 99th-percentile sand speed stays below the rest speed (sphpost)"},
     {"deposit_max_height_m", "highest cell of the deposit-height map (sphpost)"},
     {"deposit_height_m", "top of the sand near the axis (sphpost, column collapse)"},
+    {"runout_relative_error", "runout against Lube et al. (2004)'s law (sphpost, column collapse)"},
+    {"deposit_height_relative_error",
+     "deposit height against Lube et al. (2004)'s law (sphpost, column collapse)"},
     {"total_sand_mass_kg", "sand released, the first frame's (sphpost)"},
     {"sand_mass_removed_kg", "sand that left the domain box (sphpost)"},
     {"at_rest", "below the rest speed for sphpost's rest hold up to the last frame (sphpost)",
@@ -434,6 +437,18 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
   doc["runs"] = runs_json;
 
   scree::io::writeTextAtomically((ctx.out / "table.csv").string(), table);
+  // The wall time of each run's programs (the run's status.json, summed over its resumes):
+  // beside the table, which stays the same bit for bit wherever the study ran.
+  std::string times = "run,sphprep_s,sphrun_s,sphpost_s\n";
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto seconds = [&](const char* stage) {
+      const auto found = status[i].seconds.find(stage);
+      return found == status[i].seconds.end() ? std::string() : formatNumber(found->second);
+    };
+    times += runs[i].id + "," + seconds("prep") + "," + seconds("run") + "," + seconds("post") +
+             "\n";
+  }
+  scree::io::writeTextAtomically((ctx.out / "times.csv").string(), times);
   scree::io::writeTextAtomically((ctx.out / "designs.csv").string(), designs);
   const std::string study_json = doc.dump(2) + "\n";
   scree::io::writeTextAtomically((ctx.out / "study.json").string(), study_json);

@@ -36,6 +36,13 @@ add_test(NAME study.failed_run
                  ${CMAKE_CURRENT_SOURCE_DIR} ${study_work}/failed)
 set_tests_properties(study.failed_run PROPERTIES LABELS study TIMEOUT 300)
 
+# scripts/speed_chart (issue 18's chart) on a made-up study whose Pareto fronts and fastest
+# runs within 5 and 10 % are known (speed_chart_test.py says which).
+add_test(NAME study.speed_chart
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/speed_chart_test.py
+                 ${PROJECT_SOURCE_DIR}/scripts/speed_chart ${study_work}/speed_chart)
+set_tests_properties(study.speed_chart PROPERTIES LABELS unit TIMEOUT 120)
+
 # The command line (label unit): --help, a missing study, a subcommand left out, a run that is
 # not in the study, a study file that is not there.
 set(check ${PROJECT_SOURCE_DIR}/tests/apps/check.sh)

@@ -14,7 +14,8 @@
   its 34-42 deg spread (a Latin hypercube of two), and each run's case (the text sphprep
   stored in scene.h5, copied to case.yaml) carries the run's --set lines;
 - designs.csv: with two samples the median is their mean, the band their range;
-- geometry_resolved and prep_warnings are what each run's sphprep wrote to prep.json.
+- geometry_resolved and prep_warnings are what each run's sphprep wrote to prep.json;
+- times.csv holds each run's wall time per program, as its status.json has them.
 """
 import csv
 import json
@@ -117,6 +118,17 @@ for dz in designs:
     check(float(dz["peak_force_N_low"]) == min(mine) and float(dz["peak_force_N_high"]) == max(mine),
           f"design {dz['design']}: band [{dz['peak_force_N_low']}, {dz['peak_force_N_high']}]")
     check(dz["geometry_resolved"] == "true", f"design {dz['design']}: geometry not resolved")
+
+# times.csv: a row per run, in the table's order, with each program's wall time from the run's
+# status.json (positive for a complete run).
+times = list(csv.DictReader(open(os.path.join(d, "times.csv"))))
+check([t["run"] for t in times] == [r["run"] for r in rows], "times.csv lists the table's runs")
+for t in times:
+    status = json.load(open(os.path.join(d, "runs", t["run"], "status.json")))
+    for stage, column in (("prep", "sphprep_s"), ("run", "sphrun_s"), ("post", "sphpost_s")):
+        check(t[column] != "" and float(t[column]) > 0 and
+              same(t[column], status["seconds"][stage]),
+              f"{t['run']}: times.csv {column} {t[column]} is not status.json's {stage}")
 
 for f in failures:
     print("FAILED:", f)
