@@ -12,7 +12,7 @@ bin=$1 case_file=$2 work=$3
 rm -rf "$work"
 mkdir -p "$work"
 for run in to_end stopped; do
-  extra=()
+  extra=(--set time.stop_at_rest=false)
   [[ $run == stopped ]] && extra=(--set time.stop_at_rest=true)
   "$bin/sphprep" "$case_file" -o "$work/$run" --set dp=0.02 --set time.end=1.0 "${extra[@]}" -q
   "$bin/sphrun" "$work/$run/scene.h5" -o "$work/$run/frames" --threads 1 2>&1 | tee "$work/$run/run.log" | grep -E "at rest|done:" || true
