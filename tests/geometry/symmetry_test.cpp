@@ -6,6 +6,7 @@
 #include "scree/geometry/symmetry.h"
 #include "geometry_test_util.h"
 #include "scree/core/error.h"
+#include "scree/core/log.h"
 #include "scree/core/run_parameters.h"
 #include "scree/geometry/scene_builder.h"
 
@@ -91,6 +92,40 @@ TEST_F(SymmetryTest, AFillGivenItsMassKeepsItsShare) {
   for (std::size_t i = 0; i < half.particles.size(); ++i)
     if (kind[i] == kSand) sand += mass[i];
   EXPECT_NEAR(sand, 7.5, 1e-12);
+}
+
+// A scene that is not its own mirror image runs, with a warning that says the run is of its
+// mirrored twin. In an open box from -0.2 to 0.2 m (symmetric, on the lattice), a box of sand
+// from x = -0.1 to 0.1 m has none; one to 0.14 m has 2 of its 12 layers (100 particles) with
+// no image across x = 0. (A floor is not symmetric about its centre: its staggered layers are
+// shifted by +dp/2, so one row of its rim has no image.)
+TEST_F(SymmetryTest, AnAsymmetricSceneIsAWarningThatCountsWhatHasNoImage) {
+  const auto count = [](const std::string& text) {
+    std::size_t n = 0;
+    for (const auto& w : log::warningsIssued()) n += w.find(text) != std::string::npos;
+    return n;
+  };
+  const auto build_box = [&](const std::string& max_x) {
+    const std::string text =
+        "name: t\nunits: SI\ndp: 0.02\nmaterial: {rho: 1500, E: 5e6, nu: 0.3, phi: 30}\n"
+        "time: {end: 0.01, output_interval: 0.01}\n"
+        "fills:\n  - {shape: box, min: -0.1 -0.1 0 m, max: " +
+        max_x +
+        " 0.1 0.1 m}\n"
+        "walls:\n  - {shape: open_box, min: -0.2 -0.2 0 m, max: 0.2 0.2 0.2 m}\n"
+        "symmetry:\n  - {keep: +x}\n";
+    const auto file = CaseFile::fromString(text, path("box.yaml"));
+    RunParameters params = parseRunParameters(file.root());
+    buildScene(file.root(), params);
+  };
+  const std::size_t before = count("no mirror image");
+  build_box("0.1");
+  EXPECT_EQ(count("no mirror image"), before);
+  build_box("0.14");
+  EXPECT_EQ(count("the sand: 100 of 600 particles have no mirror image across the symmetry "
+                  "plane x = 0 m"),
+            1u);
+  EXPECT_EQ(count("no mirror image"), before + 1);  // the walls: none
 }
 
 TEST_F(SymmetryTest, APlaneThatDoesNotMirrorTheLatticeIsAnErrorNamingItsKey) {

@@ -160,6 +160,15 @@ void cutWallsToSimulatedSide(const ConfigNode& root, const RunParameters& params
                               std::string(nameOf(params.boundary_model)) +
                               " walls' loads would count the mirror images' reactions)");
   const double m = params.material.density * dp * dp * dp;
+  // The walls, all together, must be their own mirror image (one wall may be another's).
+  std::vector<LatticePoint> all;
+  for (const auto& w : walls) all.insert(all.end(), w.points.begin(), w.points.end());
+  for (const auto& plane : params.symmetry_planes)
+    if (const std::string text = mirrorWarning("the walls", mirrorMismatch(all, plane, dp), plane);
+        !text.empty() && !wall_parts.empty()) {
+      log::warn(text);
+      wall_parts.front().details.push_back("warning: " + text);
+    }
   for (std::size_t w = 0; w < walls.size(); ++w) {
     cutToSimulatedSide(walls[w].points, params.symmetry_planes, depth);
     wall_parts[w].particles = walls[w].points.size();
@@ -229,8 +238,19 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
     fills.push_back(std::move(fill));
   }
 
-  // Mirror planes: the sand behind them is left out.
+  // Mirror planes: the sand behind them is left out. The sand, all fills together, must be
+  // its own mirror image (else the run is of the mirrored twin: a warning that says so).
   params.symmetry_planes = parseSymmetry(root, dp);
+  if (!params.symmetry_planes.empty()) {
+    std::vector<LatticePoint> sand;
+    for (const auto& fill : fills) sand.insert(sand.end(), fill.points.begin(), fill.points.end());
+    for (const auto& plane : params.symmetry_planes)
+      if (const std::string w = mirrorWarning("the sand", mirrorMismatch(sand, plane, dp), plane);
+          !w.empty()) {
+        log::warn(w);
+        fills.front().details.push_back("warning: " + w);
+      }
+  }
   for (auto& fill : fills) {
     if (params.symmetry_planes.empty()) break;
     if (fill.lattice.packing == Packing::hcp)

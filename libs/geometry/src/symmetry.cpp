@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "scree/core/error.h"
+#include "scree/geometry/nearest_points.h"
 
 namespace scree::geometry {
 namespace {
@@ -54,6 +56,37 @@ std::vector<SymmetryPlane> parseSymmetry(const ConfigNode& root, double dp) {
 
 double sideDistance(const SymmetryPlane& plane, const Vec3& p) {
   return plane.side * (p[static_cast<std::size_t>(plane.axis)] - plane.position);
+}
+
+MirrorMismatch mirrorMismatch(const std::vector<LatticePoint>& points, const SymmetryPlane& plane,
+                              double dp) {
+  MirrorMismatch m;
+  m.total = points.size();
+  if (points.empty()) return m;
+  const NearestPoints near(points, dp);
+  const auto a = static_cast<std::size_t>(plane.axis);
+  for (const auto& p : points) {
+    Vec3 image = p.position;
+    image[a] = 2.0 * plane.position - image[a];
+    if (near.distance(image) > 1e-6 * dp) {
+      if (m.unmatched == 0) m.first = p.position;
+      ++m.unmatched;
+    }
+  }
+  return m;
+}
+
+std::string mirrorWarning(const std::string& part, const MirrorMismatch& m,
+                          const SymmetryPlane& plane) {
+  if (m.unmatched == 0) return "";
+  char buf[500];
+  std::snprintf(buf, sizeof buf,
+                "%s: %zu of %zu particles have no mirror image across the symmetry plane "
+                "%s = %.6g m (the first at (%.4g, %.4g, %.4g) m): it is not symmetric at this "
+                "dp, so the run simulates its mirrored twin, not this scene",
+                part.c_str(), m.unmatched, m.total, kAxisNames[plane.axis], plane.position,
+                m.first[0], m.first[1], m.first[2]);
+  return buf;
 }
 
 void cutToSimulatedSide(std::vector<LatticePoint>& points, const std::vector<SymmetryPlane>& planes,

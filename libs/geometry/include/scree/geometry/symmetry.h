@@ -34,6 +34,18 @@ std::vector<SymmetryPlane> parseSymmetry(const ConfigNode& root, double dp);
 // Signed distance of p from the plane, positive on the simulated side.
 double sideDistance(const SymmetryPlane& plane, const Vec3& p);
 
+// How far a part is from mirroring itself across a plane: its points whose mirror image is
+// not one of its points (within 1e-6 dp), their count and the first.
+struct MirrorMismatch {
+  std::size_t unmatched = 0, total = 0;
+  Vec3 first{0, 0, 0};
+};
+MirrorMismatch mirrorMismatch(const std::vector<LatticePoint>& points, const SymmetryPlane& plane,
+                              double dp);
+// The warning sphprep gives for a part that does not mirror itself ("" when it does).
+std::string mirrorWarning(const std::string& part, const MirrorMismatch& m,
+                          const SymmetryPlane& plane);
+
 // Leaves out the points farther than `depth` behind any plane (depth 0: every point behind).
 void cutToSimulatedSide(std::vector<LatticePoint>& points, const std::vector<SymmetryPlane>& planes,
                         double depth);
