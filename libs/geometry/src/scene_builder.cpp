@@ -260,6 +260,12 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
     const double before = static_cast<double>(fill.points.size());
     cutToSimulatedSide(fill.points, params.symmetry_planes, 0.0);
     fill.kept_fraction = static_cast<double>(fill.points.size()) / before;
+    std::string sides;
+    for (const auto& plane : params.symmetry_planes)
+      sides += std::string(sides.empty() ? "" : ", ") + symmetrySideName(plane);
+    fill.details.push_back("symmetry (" + sides + "): " + std::to_string(fill.points.size()) +
+                           " of its " + std::to_string(static_cast<std::size_t>(before)) +
+                           " lattice points simulated; sphpost reports the whole scene");
     if (fill.points.empty())
       fill.node.fail("shape", "the fill '" + fill.name +
                                   "' lies wholly behind the symmetry planes: change their "

@@ -54,6 +54,13 @@ std::vector<SymmetryPlane> parseSymmetry(const ConfigNode& root, double dp) {
   return planes;
 }
 
+std::string symmetrySideName(const SymmetryPlane& plane) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "keep %s%s at %.6g m", plane.side > 0 ? "+" : "-",
+                kAxisNames[plane.axis], plane.position);
+  return buf;
+}
+
 double sideDistance(const SymmetryPlane& plane, const Vec3& p) {
   return plane.side * (p[static_cast<std::size_t>(plane.axis)] - plane.position);
 }

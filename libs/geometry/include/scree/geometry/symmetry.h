@@ -31,6 +31,9 @@ inline constexpr double kSymmetryWallDepthSupports = 3.3;
 // `keep` that is not an axis, two planes on one axis, a plane off the lattice's mid-planes.
 std::vector<SymmetryPlane> parseSymmetry(const ConfigNode& root, double dp);
 
+// "keep +x" and the like.
+std::string symmetrySideName(const SymmetryPlane& plane);
+
 // Signed distance of p from the plane, positive on the simulated side.
 double sideDistance(const SymmetryPlane& plane, const Vec3& p);
 
