@@ -51,8 +51,8 @@ class SymmetryTest : public ScratchTest {
 };
 
 // 10 x 10 x 5 sites of sand; keep +x and +y: a quarter, 5 x 5 x 5, with x, y > 0; the floor
-// behind the planes only within 3.3 supports (0.1584 m at h/dp 1.2: the solver's images reach
-// two supports behind a plane, a wall's state one more).
+// behind the planes only within kSymmetryWallDepthSupports supports (2.4 dp each at h/dp 1.2:
+// what the solver's images, a list radius deep, sum over).
 TEST_F(SymmetryTest, AQuarterKeepsAQuarterOfTheSandAndTheWallsTheSandCanSee) {
   BuiltScene whole, quarter;
   RunParameters params;

@@ -72,8 +72,8 @@ void expectTheWholeScenesSteps(const std::vector<SymmetryPlane>& planes) {
   const RunParameters whole_params = blockParameters();
   RunParameters part_params = whole_params;
   part_params.symmetry_planes = planes;
-  // Walls behind a plane as deep as sphprep keeps them (3.3 supports: the whole floor here).
-  const double reach = 3.3 * whole_params.kernelSupportRadius();
+  // Walls behind a plane as deep as sphprep keeps them (geometry/symmetry.h: 2.2 supports).
+  const double reach = 2.2 * whole_params.kernelSupportRadius();
   bool mirror_x = false, mirror_y = false;
   for (const auto& plane : planes) (plane.axis == 0 ? mirror_x : mirror_y) = true;
   ParticleSet whole = block(whole_params, 0, 0);

@@ -146,8 +146,8 @@ struct PendingWall {
   int id;
 };
 
-// The walls on the simulated side of the symmetry planes and within three supports of them
-// behind (what the sand's mirror images, two supports deep, can see: geometry/symmetry.h).
+// The walls on the simulated side of the symmetry planes and within
+// kSymmetryWallDepthSupports of them behind (what the sand's mirror images can see).
 void cutWallsToSimulatedSide(const ConfigNode& root, const RunParameters& params,
                              std::vector<PendingWall>& walls,
                              std::vector<PartSummary>& wall_parts) {

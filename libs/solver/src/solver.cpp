@@ -121,7 +121,9 @@ WallPassContext Solver::wallPassContext(const State& s) const {
           particles_.f64(field::kMass).data(),
           particles_.i32(field::kWallId).data(),
           support_ * support_,
-          params_.symmetry_planes.empty() ? nullptr : image_.data()};
+          params_.symmetry_planes.empty() ? nullptr : image_.data(),
+          wall_images_.empty() ? nullptr : wall_images_.data(),
+          wall_images_.size() / 2};
 }
 
 void Solver::writeWallReactions() {

@@ -1,14 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
 // Symmetry planes: ghost particles (Libersky, Petschek, Carney, Hipp & Allahdadi 1993, J.
-// Comput. Phys. 109, 67, their mirror boundary). The sand within two supports of a plane
+// Comput. Phys. 109, 67, their mirror boundary). The sand within a list radius of a plane
 // (kMirrorBandRadii) gets a mirror image across it, made at each sort (images of images across a
-// second plane give a quarter scene its corner); an image takes part in every pass as sand,
+// second plane give a quarter scene its corner), and each wall behind a plane takes the state
+// of the wall it mirrors in front (density, a Coulomb wall's load: sums over the sand within
+// its support, which the images alone cannot give it); an image takes part in every pass as sand,
 // and before each evaluation its state is its particle's reflected (position, velocity,
 // stress; density copied), so each real particle's sums are those of the whole scene. What an
 // image's own sums come to is never used: the integrator steps it, and the next refresh
 // overwrites it. The lists stay valid as long as the real particles' do (an image moves as
 // far as its particle).
 #include <algorithm>
+#include <cmath>
+#include <unordered_map>
 
 #include "scree/core/error.h"
 #include "scree/core/mirror_images.h"
@@ -18,7 +22,7 @@ namespace scree::solver {
 namespace {
 
 // The band of sand given images, in list radii (support x (1 + skin)) from the plane.
-constexpr double kMirrorBandRadii = 2.0;
+constexpr double kMirrorBandRadii = 1.0;
 
 }  // namespace
 
@@ -59,9 +63,10 @@ void Solver::makeMirrorImages() {
       }
     }
   }
-  // Images of the sand (real, and the images so far) within two list radii of each plane: a
-  // wall's state near the plane (its density, a Coulomb wall's load) is summed over the sand
-  // within its support, so the sand by the plane reads images up to two supports away.
+  // Images of the sand (real, and the images so far) within a list radius of each plane: what
+  // the real sand sums over. A wall's state (its density, a Coulomb wall's load) is summed
+  // over the sand within its support: the walls behind the plane take theirs from the walls
+  // they mirror (findImageSources), which the images one radius deep cannot give them.
   const double band = kMirrorBandRadii * cell_size_;
   for (std::size_t k = 0; k < planes.size(); ++k) {
     const auto coord = particles_.f64(field::kPosition, planes[k].axis);
@@ -89,6 +94,12 @@ void Solver::findImageSources() {
   std::vector<std::uint32_t> index_of(static_cast<std::size_t>(max_id + 1), ~0u);
   for (std::size_t i = 0; i < n; ++i)
     if (mirror_of[i] < 0) index_of[static_cast<std::size_t>(id[i])] = static_cast<std::uint32_t>(i);
+  if (!wall_images_found_) findWallImages();
+  wall_images_.clear();
+  for (const auto& [behind, front] : wall_image_ids_) {
+    wall_images_.push_back(index_of[static_cast<std::size_t>(behind)]);
+    wall_images_.push_back(index_of[static_cast<std::size_t>(front)]);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (mirror_of[i] < 0) continue;
     const auto source = static_cast<std::size_t>(mirror_of[i]);
@@ -105,7 +116,50 @@ void Solver::findImageSources() {
   }
 }
 
+void Solver::findWallImages() {
+  wall_images_found_ = true;
+  wall_image_ids_.clear();
+  const auto& planes = params_.symmetry_planes;
+  const double dp = params_.particle_spacing;
+  const auto kind = particles_.i32(field::kKind);
+  const auto id = particles_.i32(field::kId);
+  const double* x[3] = {particles_.f64(field::kPosition, 0).data(),
+                        particles_.f64(field::kPosition, 1).data(),
+                        particles_.f64(field::kPosition, 2).data()};
+  // Walls on the lattice (i + 1/2) dp or shifted by dp/2: a position is its multiple of dp/2.
+  const auto key = [&](const double p[3]) {
+    std::int64_t k = 0;
+    for (int a = 0; a < 3; ++a) k = k * 4000003 + std::llround(2.0 * p[a] / dp);
+    return k;
+  };
+  std::unordered_map<std::int64_t, std::int32_t> front;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (kind[i] == kSand) continue;
+    bool behind = false;
+    for (const auto& plane : planes) behind |= plane.side * (x[plane.axis][i] - plane.position) < 0;
+    if (behind) continue;
+    const double p[3] = {x[0][i], x[1][i], x[2][i]};
+    front.emplace(key(p), id[i]);
+  }
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    if (kind[i] == kSand) continue;
+    double p[3] = {x[0][i], x[1][i], x[2][i]};
+    bool behind = false;
+    for (const auto& plane : planes)
+      if (plane.side * (p[plane.axis] - plane.position) < 0) {
+        p[plane.axis] = 2.0 * plane.position - p[plane.axis];
+        behind = true;
+      }
+    if (!behind) continue;
+    const auto found = front.find(key(p));
+    if (found == front.end()) continue;  // no wall mirrors it (sphprep warned)
+    wall_image_ids_.emplace_back(id[i], found->second);
+  }
+}
+
 void Solver::refreshMirrorImages(const State& s) {
+  for (std::size_t k = 0; k + 1 < wall_images_.size(); k += 2)
+    s.rho[wall_images_[k]] = s.rho[wall_images_[k + 1]];
   if (images_.empty()) return;
   const auto& planes = params_.symmetry_planes;
   const auto count = static_cast<std::int64_t>(images_.size());

@@ -4,10 +4,10 @@
 // is simulated on one side of it: sand on the other side is left out, and walls there are
 // kept only within kSymmetryWallDepthSupports kernel supports of the plane (the floor and a
 // stake cut by the plane stay whole where the sand and its images can see them). The solver
-// gives the sand within two supports of a plane its mirror images (ghost particles, Libersky et al.
-// 1993: position, velocity and stress reflected, Solver::makeMirrorImages), so the plane is an
-// exact mirror: no flow across it, no shear on it. sphpost mirrors frames and loads back to the
-// whole scene (post::unfoldSymmetry).
+// gives the sand within a list radius of a plane its mirror images (ghost particles, Libersky
+// et al. 1993: position, velocity and stress reflected, Solver::makeMirrorImages), and the walls
+// behind it their mirror walls' state, so the plane is an exact mirror: no flow across it, no shear
+// on it. sphpost mirrors frames and loads back to the whole scene (post::unfoldSymmetry).
 //
 //   symmetry:
 //     - keep: +x      # the half simulated: +x (x above the plane) or -x; +y, -y, +z, -z
@@ -22,10 +22,10 @@
 
 namespace scree::geometry {
 
-// Walls behind a plane are kept this many kernel supports deep (with a tenth to spare for the
-// neighbour lists' skin): the solver's images reach two supports behind it, and a wall's
-// state (a Coulomb wall's load, a wall's density) is summed over one support more.
-inline constexpr double kSymmetryWallDepthSupports = 3.3;
+// Walls behind a plane are kept this many kernel supports deep: the solver's images reach a
+// list radius (1.1 supports) behind it, and an image sums over the walls within a support of
+// it (a tenth to spare).
+inline constexpr double kSymmetryWallDepthSupports = 2.2;
 
 // The planes of root's symmetry: list (empty without one). Errors name the entry's key: a
 // `keep` that is not an axis, two planes on one axis, a plane off the lattice's mid-planes.

@@ -118,6 +118,7 @@ class Solver {
   void declareMirrorImages();
   void makeMirrorImages();
   void findImageSources();
+  void findWallImages();  // once: wall_image_ids_
   void refreshMirrorImages(const State& s);
   void resizeScratch();                            // to particles_.size()
   void prepareStress(const State& s);              // pressure and inv_rho2
@@ -170,6 +171,11 @@ class Solver {
   // it is mirrored across (bit k: plane k), and per particle 1 for an image.
   std::vector<std::uint32_t> images_, image_source_;
   std::vector<std::uint8_t> image_mask_, image_;
+  // Walls behind a plane that mirror a wall in front (pairs: index of the one behind, index of
+  // the one in front, after the last sort), found once by id (walls do not move).
+  std::vector<std::uint32_t> wall_images_;
+  std::vector<std::pair<std::int32_t, std::int32_t>> wall_image_ids_;
+  bool wall_images_found_ = false;
 };
 
 }  // namespace scree::solver

@@ -121,6 +121,13 @@ class CoulombWall {
           weight_[j] += w;
         });
       });
+      // A wall behind a symmetry plane carries the load of the wall it mirrors.
+#pragma omp for schedule(static)
+      for (std::size_t k = 0; k < c.wall_image_count; ++k) {
+        const std::uint32_t behind = c.wall_images[2 * k], front = c.wall_images[2 * k + 1];
+        load_[behind] = load_[front];
+        weight_[behind] = weight_[front];
+      }
 #pragma omp for schedule(static)
       for (std::int64_t a = 0; a < na; ++a) {
         const std::uint32_t i = c.active[static_cast<std::size_t>(a)];

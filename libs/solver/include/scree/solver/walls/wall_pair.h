@@ -62,6 +62,11 @@ struct WallPassContext {
   // Per particle, 1 for a mirror image of the sand across a symmetry plane (a ghost: its
   // reactions are its real particle's mirrored, not loads of their own); null without planes.
   const std::uint8_t* image = nullptr;
+  // Walls behind a symmetry plane and the walls in front they mirror, as pairs (behind,
+  // front): a wall model copies the state it sums (a Coulomb wall's load) to the one behind,
+  // which the sand's images, one support deep, could not give it. Null without planes.
+  const std::uint32_t* wall_images = nullptr;
+  std::size_t wall_image_count = 0;
 };
 
 template <class W>
