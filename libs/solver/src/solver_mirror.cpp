@@ -28,7 +28,17 @@ constexpr double kMirrorBandRadii = 1.0;
 
 void Solver::declareMirrorImages() {
   if (params_.symmetry_planes.size() > 3) throw Error("solver: more than three symmetry planes");
-  if (particles_.hasField(field::kMirrorOf)) return;  // a checkpoint brought them back
+  const bool resumed = particles_.hasField(field::kMirrorOf);  // a checkpoint's, images too
+  const auto ids = particles_.i32(field::kId);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (resumed && particles_.i32(field::kMirrorOf)[i] >= 0) continue;
+    if (ids[i] < 0 || ids[i] >= mirrorIdOffset(0))
+      throw Error(
+          "solver: symmetry planes need particle ids below 2^28 (268 million "
+          "particles); this scene has id " +
+          std::to_string(ids[i]) + ": run it whole or at a coarser dp");
+  }
+  if (resumed) return;
   particles_.addField({std::string(field::kMirrorOf), FieldType::Int32, 1, "", true, true});
   const auto mirror_of = particles_.i32(field::kMirrorOf);
   std::fill(mirror_of.begin(), mirror_of.end(), -1);
