@@ -43,6 +43,12 @@ add_test(NAME study.speed_chart
                  ${PROJECT_SOURCE_DIR}/scripts/speed_chart ${study_work}/speed_chart)
 set_tests_properties(study.speed_chart PROPERTIES LABELS unit TIMEOUT 120)
 
+# scripts/stability_map (issue 18's map) on a made-up study whose classes are known.
+add_test(NAME study.stability_map
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stability_map_test.py
+                 ${PROJECT_SOURCE_DIR}/scripts/stability_map ${study_work}/stability_map)
+set_tests_properties(study.stability_map PROPERTIES LABELS unit TIMEOUT 120)
+
 # The command line (label unit): --help, a missing study, a subcommand left out, a run that is
 # not in the study, a study file that is not there.
 set(check ${PROJECT_SOURCE_DIR}/tests/apps/check.sh)
