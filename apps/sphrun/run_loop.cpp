@@ -18,9 +18,9 @@
 #include "scree/core/error.h"
 #include "scree/core/log.h"
 #include "scree/io/atomic_file.h"
-#include "scree/core/mirror_images.h"
 #include "scree/io/files.h"
 #include "scree/post/rest.h"
+#include "scree/post/sand.h"
 #include "scree/solver/guards.h"
 #include "scree/solver/solver.h"
 
@@ -29,22 +29,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The deposit's rest sample of a state: the 99th-percentile speed by mass of the real sand
-// (not the solver's mirror images), as sphpost reads it from the frames (post/rest.h).
+// The deposit's rest sample of a state, as sphpost takes it from a frame (post/rest.h; the
+// sand only, not the solver's mirror images: post::sandPoints).
 post::RestSample restSample(double time, const ParticleSet& particles) {
-  const auto kind = particles.i32(field::kKind);
-  const auto vx = particles.f64(field::kVelocity, 0), vy = particles.f64(field::kVelocity, 1),
-             vz = particles.f64(field::kVelocity, 2);
-  const auto mass = particles.f64(field::kMass);
-  const bool mirrored = particles.hasField(field::kMirrorOf);
-  std::vector<double> speed, m;
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    if (kind[i] != kSand || (mirrored && particles.i32(field::kMirrorOf)[i] >= 0)) continue;
-    speed.push_back(std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]));
-    m.push_back(mass[i]);
-  }
-  if (speed.empty()) return {time, 0.0};
-  return {time, post::speedPercentile(speed, m, post::kRestPercentile)};
+  const post::SandPoints sand = post::sandPoints(particles);
+  if (sand.size() == 0) return {time, 0.0};
+  return {time, post::speedPercentile(sand.speed, sand.mass, post::kRestPercentile)};
 }
 using io::FrameInfo;
 using Clock = std::chrono::steady_clock;

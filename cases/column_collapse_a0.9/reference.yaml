@@ -11,8 +11,9 @@ case: column_collapse_a0.9
 runs:
   coarse:
     about: >
-      dp 10 mm (2,844 sand particles), the case as committed to 1.0 s; the CI case test
-      (label case), 36 s on an idle machine.
+      dp 10 mm (2,844 sand particles), the case as committed (time.end 1.0 s; with
+      time.stop_at_rest it ends at 0.80 s, at rest from 0.680 s); the CI case test (label
+      case), 37 s of sphrun on an idle machine.
     scene: column_collapse
     set: [dp=0.01]
     checks:
@@ -39,10 +40,14 @@ runs:
       - quantity: at_rest
         equals: true
         source: Lube et al. 2004, the deposits come to rest (motion stops after about 3 (H_i/g)^(1/2))
-        basis: the rest criterion above; the run lasts 1.0 s, past the 0.78 s it takes here
+        basis: >
+          the rest criterion above; time.stop_at_rest ends the run where it holds, and
+          time.end 1.0 s leaves room for it (a run not at rest by then fails this check)
         measured: >
-          at rest from 0.780 s to 1.0 s (docs/speed.md, main ae951cf's predictor-corrector);
-          with the case's earlier end of 0.6 s it was not (5.4 mm/s at 0.56 s)
+          at rest from 0.680 s, the run ended at 0.80 s (scripts/demo from a fresh clone at
+          5e583db); to 1.0 s without the stop the runout is 8e-7 and the height 7.3e-4 of
+          themselves away (docs/speed.md, "A deposit at rest"); with the case's earlier end of
+          0.6 s it was not at rest (5.4 mm/s at 0.56 s)
       - quantity: stop_time_relative_error
         value: 0
         tolerance: 0.25
@@ -61,10 +66,13 @@ runs:
 
   seed_resolution:
     about: >
-      dp 5 mm (the seed's, 22,752 sand particles) to 0.5 s; label validation (42 min on 2
+      dp 5 mm (the seed's, 22,752 sand particles) to 0.6 s (or to rest); label validation (42 min on 2
       threads), not run by scripts/test.
     scene: column_collapse
-    set: [dp=0.005, time.end=0.5]
+    # time.end 0.6 s: at rest from 0.420 s, sphpost's rest rule needs 0.1 s more than the
+    # 0.5 s this run had (at_rest failed at 0.5 s, 2026-12-24); time.stop_at_rest ends it at
+    # rest (0.54 s with the leapfrog, docs/speed.md). The 0.6 s run itself not rerun here.
+    set: [dp=0.005, time.end=0.6]
     checks:
       - quantity: runout_relative_error
         value: 0

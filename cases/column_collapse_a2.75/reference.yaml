@@ -7,7 +7,8 @@ case: column_collapse_a2.75
 runs:
   coarse:
     about: >
-      dp 10 mm (8,848 sand particles), the case as committed to 1.0 s; label validation
+      dp 10 mm (8,848 sand particles), the case as committed to 1.0 s (or to rest:
+      time.stop_at_rest); label validation
       (18 min 42 s on 1 thread, docs/validation.md), not run by scripts/test.
     scene: column_collapse
     checks:
@@ -21,9 +22,9 @@ runs:
         tolerance: 0.15
         source: Lube et al. 2004, H_inf/R_i = 0.88 a^(1/6) (a > 0.74), quoted from secondary sources
         basis: as the a = 0.9 case at this dp
-        known_failure: >
-          Measured 0.1292 m against 0.1082 m, +19.4 % (main c64642f with rest.h, this run, 2026-12-18;
-          +19 to +24 % in issue 15): the deposit is too tall.
+        measured: >
+          -14.1 % (2026-12-24, this run, label validation); +19.4 % on c64642f before the
+          geometric wall normal, when it was a known failure (the deposit too tall)
       - quantity: at_rest
         equals: true
         source: Lube et al. 2004, the deposits come to rest

@@ -34,6 +34,7 @@ TEST(SymmetryUnfold, AQuarterRunBecomesTheWholeSceneWithoutItsGhosts) {
     EXPECT_DOUBLE_EQ(std::abs(set.f64(field::kPosition, 1)[i]), 0.03);
   }
   EXPECT_DOUBLE_EQ(mass, 2.0);
+  for (const auto m : set.i32(field::kMirrorOf)) EXPECT_EQ(m, -1);  // all of the whole scene
   EXPECT_DOUBLE_EQ(sx, 0.0);  // the mass centre on the axis
   EXPECT_DOUBLE_EQ(sy, 0.0);
 }

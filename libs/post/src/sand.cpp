@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "scree/core/error.h"
+#include "scree/core/mirror_images.h"
 
 namespace scree::post {
 namespace {
@@ -36,9 +37,11 @@ SandPoints sandPoints(const ParticleSet& set, const std::string& where) {
   const auto px = set.f64(field::kPosition, 0), py = set.f64(field::kPosition, 1),
              pz = set.f64(field::kPosition, 2);
   const auto mass = set.f64(field::kMass);
+  // The solver's mirror images of the sand (symmetry planes) are not sand of the scene.
+  const bool mirrored = set.hasField(field::kMirrorOf);
   SandPoints out;
   for (std::size_t i = 0; i < set.size(); ++i) {
-    if (kind[i] != kSand) continue;
+    if (kind[i] != kSand || (mirrored && set.i32(field::kMirrorOf)[i] >= 0)) continue;
     out.x.push_back(px[i]);
     out.y.push_back(py[i]);
     out.z.push_back(pz[i]);

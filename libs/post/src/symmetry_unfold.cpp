@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "scree/post/symmetry_unfold.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <numeric>
 #include <vector>
@@ -22,6 +23,12 @@ void unfoldSymmetry(const RunParameters& params, ParticleSet& particles) {
     std::vector<std::uint32_t> all(particles.size());
     std::iota(all.begin(), all.end(), 0u);
     appendMirrorImages(particles, all, params.symmetry_planes, k);
+  }
+  // Every particle is now one of the whole scene's, none a solver's image (post::sandPoints
+  // leaves images out).
+  if (particles.hasField(field::kMirrorOf)) {
+    const auto mirror_of = particles.i32(field::kMirrorOf);
+    std::fill(mirror_of.begin(), mirror_of.end(), -1);
   }
 }
 

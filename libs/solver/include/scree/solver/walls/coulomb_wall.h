@@ -121,12 +121,15 @@ class CoulombWall {
           weight_[j] += w;
         });
       });
-      // A wall behind a symmetry plane carries the load of the wall it mirrors.
+      // A wall behind a symmetry plane carries the load of the wall it mirrors (every thread
+      // takes the same branch: no barrier where there is no plane).
+      if (c.wall_image_count > 0) {
 #pragma omp for schedule(static)
-      for (std::size_t k = 0; k < c.wall_image_count; ++k) {
-        const std::uint32_t behind = c.wall_images[2 * k], front = c.wall_images[2 * k + 1];
-        load_[behind] = load_[front];
-        weight_[behind] = weight_[front];
+        for (std::size_t k = 0; k < c.wall_image_count; ++k) {
+          const std::uint32_t behind = c.wall_images[2 * k], front = c.wall_images[2 * k + 1];
+          load_[behind] = load_[front];
+          weight_[behind] = weight_[front];
+        }
       }
 #pragma omp for schedule(static)
       for (std::int64_t a = 0; a < na; ++a) {
