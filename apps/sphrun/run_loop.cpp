@@ -19,6 +19,7 @@
 #include "scree/core/log.h"
 #include "scree/io/atomic_file.h"
 #include "scree/io/files.h"
+#include "scree/post/physics_checks.h"
 #include "scree/post/rest.h"
 #include "scree/post/sand.h"
 #include "scree/solver/guards.h"
@@ -315,11 +316,49 @@ int run(const RunOptions& opt) {
   };
   long warnings_logged = warningTotal(restored_warnings, outflow);
   long outflow_logged = outflow ? restored_warnings.removed : 0;
+  // The physics checks on each frame (post/physics_checks.h), each logged the first time it
+  // fails; the energy's reference is the first frame, read back on --resume.
+  post::PhysicsChecks checks(params.gravity, params.particle_spacing);
+  if (opt.resume) {
+    const io::FrameInfo& first = frames.infos().front();
+    checks.addFrame(
+        first.time,
+        post::sandPoints(io::readFrame(frames.path(io::frameFileName(first.index))).particles));
+  }
+  auto checkPhysics = [&] {
+    const post::PhysicsChecks::News news =
+        checks.addFrame(solver.time(), post::sandPoints(particles));
+    char line[400];
+    if (news.energy_gained) {
+      std::snprintf(line, sizeof line,
+                    "physics check: energy gained at t = %.4g s: the sand's kinetic plus "
+                    "gravitational energy is %.3g m|g|H above the first frame's (tolerance %.3g): "
+                    "the time integration made it; lower time.cfl, or use time.integrator: "
+                    "predictor_corrector",
+                    solver.time(), checks.lastEnergyGain(), post::kEnergyGainTolerance);
+      log::endProgress();
+      log::warn(line);
+    }
+    // Clumping is an info line: cohesionless sand on the tension cut (stress-free) shows it in
+    // every case at today's defaults (docs/speed.md, "The stability map"); a warning on every
+    // run would teach users to skip warnings.
+    if (news.clumped) {
+      std::snprintf(line, sizeof line,
+                    "physics check: clumping at t = %.4g s: %lld sand pairs closer than %.3g dp "
+                    "(particles pulled together, or meeting with no pressure between them); "
+                    "sphpost reports the most in one frame (close_sand_pairs)",
+                    solver.time(), static_cast<long long>(checks.lastClosePairs()),
+                    post::kClumpDistance);
+      log::endProgress();
+      log::info(line);
+    }
+  };
   auto writeFrame = [&] {
     const ScopeTimer timer(output_seconds);
     solver.updateDerivedFields();
     frames.write({next_index, solver.time(), solver.stepCount()}, particles);
     ++next_index;
+    checkPhysics();
     const solver::GuardWarnings& w = solver.guardWarnings();
     if (warningTotal(w, outflow) != warnings_logged) {
       warnings_logged = warningTotal(w, outflow);

@@ -42,6 +42,10 @@ const Metric kTopLevel[] = {
     {"at_rest", "below the rest speed for sphpost's rest hold up to the last frame (sphpost)",
      true},
     {"final_at_rest", "the fastest sand grain at the last frame is below the rest speed", true},
+    {"unphysical", "what sphpost's physics checks found: energy gained, clumping (sphpost)"},
+    {"energy_gain_relative",
+     "the largest rise of the sand's kinetic plus gravitational energy, of m |g| H (sphpost)"},
+    {"close_sand_pairs", "the most sand pairs closer than dp/2 in one frame (sphpost)"},
 };
 // Per obstacle (sphpost's obstacles[]), as NAME.key.
 const Metric kPerObstacle[] = {
@@ -445,8 +449,8 @@ CollectSummary collectStudy(const Context& ctx, bool charts) {
       const auto found = status[i].seconds.find(stage);
       return found == status[i].seconds.end() ? std::string() : formatNumber(found->second);
     };
-    times += runs[i].id + "," + seconds("prep") + "," + seconds("run") + "," + seconds("post") +
-             "\n";
+    times +=
+        runs[i].id + "," + seconds("prep") + "," + seconds("run") + "," + seconds("post") + "\n";
   }
   scree::io::writeTextAtomically((ctx.out / "times.csv").string(), times);
   scree::io::writeTextAtomically((ctx.out / "designs.csv").string(), designs);

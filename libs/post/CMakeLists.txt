@@ -14,6 +14,7 @@ add_library(scree_post
   src/metric_registry.cpp
   src/obstacle.cpp
   src/obstacle_loads.cpp
+  src/physics_checks.cpp
   src/profile.cpp
   src/rest.cpp
   src/report.cpp

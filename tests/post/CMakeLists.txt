@@ -3,6 +3,7 @@ add_executable(post_tests
   generic_test.cpp
   loads_test.cpp
   metrics_test.cpp
+  physics_checks_test.cpp
   pipeline_test.cpp
   registry_test.cpp
   slope_metrics_test.cpp

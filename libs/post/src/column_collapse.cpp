@@ -33,6 +33,8 @@ void ColumnCollapseAnalysis::addFrame(double time, const RunParameters& params,
   }
   front_.push_back({time, frontRadius(sand, initial_.axis, params_.particle_spacing)});
   speeds_.push_back({time, speedPercentile(sand.speed, sand.mass, kRestPercentile)});
+  if (!checks_) checks_.emplace(params_.gravity, params_.particle_spacing);
+  checks_->addFrame(time, sand);
   last_ = std::move(sand);
   last_frame_ = where;
 }
@@ -69,6 +71,7 @@ ColumnCollapseResult ColumnCollapseAnalysis::finish() const {
   const RestState rest = restOf(speeds_, r.rest_speed, rest_hold_);
   r.stop_time = rest.reached ? rest.since - first_time_ : std::nan("");
   r.at_rest = rest.at_rest;
+  r.checks = checks_->result();
   r.final_max_speed =
       last_.speed.empty() ? 0.0 : *std::max_element(last_.speed.begin(), last_.speed.end());
 

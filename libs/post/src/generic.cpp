@@ -71,7 +71,10 @@ void GenericAnalysis::addFrame(double time, const RunParameters& params,
                                const ParticleSet& particles, const std::string& where) {
   if (series_.empty()) params_ = params;
   series_.push_back(motionOf(time, particles, params_.gravity, params_.rest_speed, where));
-  if (series_.size() == 1) particles_sand_ = sandPoints(particles, where).size();
+  const SandPoints sand = sandPoints(particles, where);
+  if (series_.size() == 1) particles_sand_ = sand.size();
+  if (!checks_) checks_.emplace(params_.gravity, params_.particle_spacing);
+  checks_->addFrame(time, sand);
 }
 
 GenericResult GenericAnalysis::finish(const std::string& scene_reason) const {
@@ -101,6 +104,7 @@ GenericResult GenericAnalysis::finish(const std::string& scene_reason) const {
   for (const MotionSample& m : series_) speeds.push_back({m.time, m.speed_p99});
   const RestState rest = restOf(speeds, r.rest_speed, rest_hold_);
   r.at_rest = rest.at_rest;
+  r.checks = checks_->result();
   r.stop_time = rest.reached ? rest.since - first.time : std::nan("");
   return r;
 }
@@ -161,6 +165,7 @@ std::string genericReportJson(const GenericResult& r, const std::vector<std::str
   j.set(M::final_moving_mass_fraction, last.moving_fraction);
   j.set(M::rest_speed_m_s, r.rest_speed);
   j.set(M::final_at_rest, r.final_at_rest);
+  setPhysicsChecks(j, r.checks);
   j.set(M::stop_time_s, jsonNumber(r.stop_time));
   j.set(M::stop_time_definition, text(M::stop_time_definition));
   j.set(M::at_rest, r.at_rest);

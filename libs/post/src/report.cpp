@@ -119,6 +119,7 @@ std::string reportJson(const ColumnCollapseResult& r, const std::vector<std::str
   j.set(M::rest_percentile, kRestPercentile);
   j.set(M::final_speed_p99_m_s, jsonNumber(r.speeds.empty() ? NAN : r.speeds.back().speed_p99));
   j.set(M::final_at_rest, r.final_max_speed < r.rest_speed);
+  setPhysicsChecks(j, r.checks);
   j.set(M::profile_definition, text(M::profile_definition));
   j.set(M::files, files);
   setInputs(j, r.params);

@@ -28,6 +28,19 @@ Place listPlace(MetricId id) {
   }
 }
 
+void setPhysicsChecks(ReportObject& report, const PhysicsCheckResult& c) {
+  using M = MetricId;
+  std::string found;
+  if (c.energyGained()) found = "energy gained";
+  if (c.clumped()) found += (found.empty() ? "" : ", ") + std::string("clumping");
+  report.set(M::unphysical, found.empty() ? Json(nullptr) : Json(found));
+  report.set(M::energy_gain_relative, jsonNumber(c.energy_gain));
+  report.set(M::energy_gain_time_s, jsonNumber(c.energy_gain_time));
+  report.set(M::energy_gain_tolerance, kEnergyGainTolerance);
+  report.set(M::close_sand_pairs, c.close_pairs);
+  report.set(M::close_sand_pairs_time_s, jsonNumber(c.close_pairs_time));
+}
+
 void setReportHeader(ReportObject& report, ReportKind kind, const std::string& scene_reason,
                      const std::string& case_name, const std::string& case_hash) {
   using M = MetricId;

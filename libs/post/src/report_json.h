@@ -12,6 +12,7 @@
 
 #include "scree/core/run_parameters.h"
 #include "scree/post/metric_registry.h"
+#include "scree/post/physics_checks.h"
 
 namespace scree::post {
 
@@ -53,6 +54,9 @@ void setInputs(ReportObject& report, const RunParameters& params);
 // The keys every report opens with: schema, generator, its kind, why that kind, the case.
 void setReportHeader(ReportObject& report, ReportKind kind, const std::string& scene_reason,
                      const std::string& case_name, const std::string& case_hash);
+
+// The physics checks' keys (physics_checks.h): unphysical, the energy gain and close pairs.
+void setPhysicsChecks(ReportObject& report, const PhysicsCheckResult& checks);
 
 // True for the keys that hold one nested object (inputs) rather than a list.
 bool isObjectKey(MetricId id);

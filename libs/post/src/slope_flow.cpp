@@ -145,6 +145,8 @@ void SlopeFlowAnalysis::addFrame(double time, const RunParameters& params,
   f.moving_fraction = total > 0 ? moving / total : 0;
   f.speed_p99 = speedPercentile(sand.speed, sand.mass, kRestPercentile);
   front_.push_back(f);
+  if (!checks_) checks_.emplace(params_.gravity, dp);
+  checks_->addFrame(time, sand);
 
   // The obstacles' particles, and the pressure force on each.
   std::vector<SlopePoint> walls;
@@ -354,6 +356,7 @@ SlopeFlowResult SlopeFlowAnalysis::finish() const {
   const RestState rest = restOf(speeds, r.rest_speed, rest_hold_);
   r.stop_time = rest.reached ? rest.since - first_time_ : std::nan("");
   r.at_rest = rest.at_rest;
+  r.checks = checks_->result();
   r.final_max_speed =
       last_.speed.empty() ? 0.0 : *std::max_element(last_.speed.begin(), last_.speed.end());
   r.total_mass = released_mass_;

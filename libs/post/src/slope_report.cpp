@@ -351,6 +351,7 @@ std::string slopeReportJson(const SlopeFlowResult& r, const std::vector<std::str
   j.set(M::rest_percentile, kRestPercentile);
   j.set(M::final_speed_p99_m_s, jnum(r.front.back().speed_p99));
   j.set(M::final_at_rest, r.final_max_speed < r.rest_speed);
+  setPhysicsChecks(j, r.checks);
   j.set(M::height_map_definition, text(M::height_map_definition));
   j.set(M::height_grid_m, jnum(st.cell));
   Json surface = Json::array();

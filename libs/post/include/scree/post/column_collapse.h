@@ -3,6 +3,7 @@
 // The metrics of the axisymmetric column collapse (SPEC section 4; Lube et al. 2004), built
 // frame by frame so a long run is read once and only the last frame is kept in memory.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "scree/post/column.h"
 #include "scree/post/flow_snapshot.h"
 #include "scree/post/front.h"
+#include "scree/post/physics_checks.h"
 #include "scree/post/profile.h"
 #include "scree/post/rest.h"
 
@@ -43,6 +45,7 @@ struct ColumnCollapseResult {
   double stop_time = 0;        // s since the first frame (rest.h); NaN when not reached
   bool at_rest = false;        // at rest for at least rest_hold by the last frame
   double final_max_speed = 0;  // max sand speed in the last frame, m/s
+  PhysicsCheckResult checks;   // physics_checks.h, over the frames
 
   double runout_reference = 0;  // Lube et al. 2004, m
   double deposit_height_reference = 0;
@@ -78,6 +81,7 @@ class ColumnCollapseAnalysis {
   double rest_hold_ = kDefaultRestHold;
   SandPoints first_, last_;
   std::string first_frame_, last_frame_;
+  std::optional<PhysicsChecks> checks_;
 };
 
 }  // namespace scree::post

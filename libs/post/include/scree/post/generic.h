@@ -10,11 +10,13 @@
 // units and definitions, are the rows of metric_table.h for the kind generic; the rest
 // (stop_time_s, at_rest) as rest.h says.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "scree/core/particle_set.h"
 #include "scree/core/run_parameters.h"
+#include "scree/post/physics_checks.h"
 #include "scree/post/report.h"
 #include "scree/post/rest.h"
 
@@ -46,6 +48,7 @@ struct GenericResult {
   double rest_hold = 0;         // s (rest.h)
   bool at_rest = false;         // rest.h: the 99th-percentile speed, for rest_hold
   double stop_time = 0;         // since the first frame (rest.h); NaN when not reached
+  PhysicsCheckResult checks;    // physics_checks.h, over the frames
 };
 
 // One frame's sand motion. `where` names the frame in errors (a frame without sand).
@@ -66,6 +69,7 @@ class GenericAnalysis {
   std::size_t particles_sand_ = 0;
   std::vector<MotionSample> series_;
   double rest_hold_ = kDefaultRestHold;
+  std::optional<PhysicsChecks> checks_;
 };
 
 std::string motionCsv(const GenericResult& result);

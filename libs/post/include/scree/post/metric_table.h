@@ -205,6 +205,25 @@
     "the speed that 99 % of the sand mass does not exceed, last frame")                            \
   X(final_at_rest, CSG, report, "final_at_rest", "", metric, yes, "at rest at the end",            \
     "final_max_sand_speed_m_s < rest_speed_m_s")                                                   \
+  X(unphysical, CSG, report, "unphysical", "", metric, yes, "unphysical",                          \
+    "null, or what the physics checks found over the frames (physics_checks.h): \"energy "         \
+    "gained\" (energy_gain_relative above energy_gain_tolerance), \"clumping\" (close_sand_pairs " \
+    "above 0), or both")                                                                           \
+  X(energy_gain_relative, CSG, report, "energy_gain_relative", "", metric, yes,                    \
+    "energy gained, of m |g| H",                                                                   \
+    "the largest rise of the sand's kinetic plus gravitational energy over the first frame's, "    \
+    "divided by its mass, |g| and its first extent along g (0 when it only fell)")                 \
+  X(energy_gain_time_s, CSG, report, "energy_gain_time_s", "s", metric, no, "energy gained at",    \
+    "time of the frame with the largest energy_gain_relative")                                     \
+  X(energy_gain_tolerance, CSG, report, "energy_gain_tolerance", "", setup, no,                    \
+    "energy gain tolerance",                                                                       \
+    "0.01: the elastic energy sand can give back is about 1/400 of m |g| H at Mach 0.1")           \
+  X(close_sand_pairs, CSG, report, "close_sand_pairs", "", metric, yes,                            \
+    "sand pairs closer than dp/2",                                                                 \
+    "the most sand pairs closer than half the particle spacing "                                   \
+    "in one frame (tensile clumping)")                                                             \
+  X(close_sand_pairs_time_s, CSG, report, "close_sand_pairs_time_s", "s", metric, no,              \
+    "close pairs at", "time of the frame with the most close_sand_pairs")                          \
   X(final_mean_sand_speed_m_s, G, report, "final_mean_sand_speed_m_s", "m/s", metric, no,          \
     "mean sand speed, last frame", "mass-weighted mean sand speed in the last frame")              \
   X(final_moving_mass_fraction, G, report, "final_moving_mass_fraction", "fraction", metric, no,   \

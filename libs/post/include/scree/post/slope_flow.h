@@ -18,6 +18,7 @@
 #include "scree/post/height_map.h"
 #include "scree/post/obstacle.h"
 #include "scree/post/obstacle_loads.h"
+#include "scree/post/physics_checks.h"
 #include "scree/post/rest.h"
 #include "scree/post/sand.h"
 #include "scree/post/slope_setup.h"
@@ -99,9 +100,10 @@ struct SlopeFlowResult {
   double load_interval = 0;       // the run's time.load_interval, s
 
   std::vector<SlopeFrontSample> front;
-  double runout = 0;     // m
-  double stop_time = 0;  // s since the first frame (rest.h); NaN when not reached
-  bool at_rest = false;  // at rest for at least rest_hold by the last frame
+  double runout = 0;          // m
+  double stop_time = 0;       // s since the first frame (rest.h); NaN when not reached
+  bool at_rest = false;       // at rest for at least rest_hold by the last frame
+  PhysicsCheckResult checks;  // physics_checks.h, over the frames
   double final_max_speed = 0;
   // Sand released, the first frame's, kg: the efficiency's denominator even where sand left
   // the domain box later (domain.outflow: remove, or guards.action: warn).
@@ -160,6 +162,7 @@ class SlopeFlowAnalysis {
   std::unordered_map<std::int32_t, Vec3> scene_normals_;
   std::vector<SlopeFrontSample> front_;
   double rest_hold_ = kDefaultRestHold;
+  std::optional<PhysicsChecks> checks_;
   std::vector<ObstacleResult> obstacles_;
   std::string loads_file_;
   io::LoadSeries loads_;
