@@ -7,6 +7,7 @@
 #include "geometry_test_util.h"
 #include "scree/core/error.h"
 #include "scree/core/log.h"
+#include "scree/core/mirror_images.h"
 #include "scree/core/run_parameters.h"
 #include "scree/geometry/scene_builder.h"
 
@@ -128,6 +129,32 @@ TEST_F(SymmetryTest, AnAsymmetricSceneIsAWarningThatCountsWhatHasNoImage) {
   EXPECT_EQ(count("no mirror image"), before + 1);  // the walls: none
 }
 
+// Plane strain: a slab between keep +y at -0.04 m and keep -y at 0.04 m keeps the sand between
+// (10 x 4 x 5 sites), warns of nothing (the box and an open box's bottom and end walls mirror
+// themselves across both faces where the run keeps them; a floor disc's rim would not) and
+// reports the whole box's thinnest body (5 layers of z), not the slab's 4 sites across.
+TEST_F(SymmetryTest, ASlabKeepsTheSandBetweenItsFacesAndMeasuresTheWholeBody) {
+  const auto warnings = log::warningsIssued().size();
+  const std::string text =
+      "name: t\nunits: SI\ndp: 0.02\nmaterial: {rho: 1500, E: 5e6, nu: 0.3, phi: 30}\n"
+      "time: {end: 0.01, output_interval: 0.01}\n"
+      "fills:\n  - {shape: box, min: -0.1 -0.1 0 m, max: 0.1 0.1 0.1 m}\n"
+      "walls:\n  - {shape: open_box, min: -0.2 -0.4 0 m, max: 0.2 0.4 0.2 m}\n"
+      "symmetry:\n  - {keep: +y, at: -0.04 m}\n  - {keep: -y, at: 0.04 m}\n";
+  const auto file = CaseFile::fromString(text, path("slab.yaml"));
+  RunParameters params = parseRunParameters(file.root());
+  const BuiltScene slab = buildScene(file.root(), params);
+  EXPECT_EQ(count(slab, kSand), 10u * 4u * 5u);
+  for (const double y : slab.particles.f64(field::kPosition, 1)) {
+    EXPECT_GT(y, -0.04 - 2.2 * params.kernelSupportRadius() - 1e-9);
+    EXPECT_LT(y, 0.04 + 2.2 * params.kernelSupportRadius() + 1e-9);
+  }
+  ASSERT_EQ(params.symmetry_planes.size(), 2u);
+  EXPECT_TRUE(isSlabPlane(params.symmetry_planes, 0));
+  EXPECT_EQ(log::warningsIssued().size(), warnings);
+  EXPECT_EQ(slab.parts.front().thinnest.particles, 5);
+}
+
 TEST_F(SymmetryTest, APlaneThatDoesNotMirrorTheLatticeIsAnErrorNamingItsKey) {
   EXPECT_THAT(build("symmetry:\n  - {keep: +x, at: 0.01 m}\n"),
               AllOf(HasSubstr("key 'symmetry.0.at'"), HasSubstr("cuts through a layer"),
@@ -135,7 +162,18 @@ TEST_F(SymmetryTest, APlaneThatDoesNotMirrorTheLatticeIsAnErrorNamingItsKey) {
   EXPECT_THAT(build("symmetry:\n  - {keep: x}\n"),
               AllOf(HasSubstr("key 'symmetry.0.keep'"), HasSubstr("give +x or -x")));
   EXPECT_THAT(build("symmetry:\n  - {keep: +y}\n  - {keep: -y}\n"),
-              AllOf(HasSubstr("key 'symmetry.1.keep'"), HasSubstr("one mirror plane per axis")));
+              AllOf(HasSubstr("key 'symmetry.1.keep'"), HasSubstr("must face the first")));
+  EXPECT_THAT(build("symmetry:\n  - {keep: +y}\n  - {keep: +y, at: 0.04 m}\n"),
+              AllOf(HasSubstr("key 'symmetry.1.keep'"), HasSubstr("must face the first")));
+  EXPECT_THAT(build("symmetry:\n  - {keep: +y, at: 0.04 m}\n  - {keep: -y}\n"),
+              AllOf(HasSubstr("key 'symmetry.1.keep'"), HasSubstr("keep +y at the lower y")));
+  EXPECT_THAT(build("symmetry:\n  - {keep: +y, at: -0.04 m}\n  - {keep: -y, at: 0.04 m}\n"
+                    "  - {keep: +y, at: 0.02 m}\n"),
+              AllOf(HasSubstr("key 'symmetry.2.keep'"), HasSubstr("at most two")));
+  // 0.04 m against the lists' 1.1 x 2.4 dp = 0.0528 m.
+  EXPECT_THAT(build("symmetry:\n  - {keep: +y, at: -0.02 m}\n  - {keep: -y, at: 0.02 m}\n"),
+              AllOf(HasSubstr("key 'symmetry'"), HasSubstr("0.04 m wide, narrower than"),
+                    HasSubstr("at least 0.0528 m apart")));
   EXPECT_THAT(build("boundary: {model: no_slip}\nsymmetry:\n  - {keep: +y}\n"),
               AllOf(HasSubstr("key 'symmetry'"), HasSubstr("boundary: {model: coulomb}")));
   EXPECT_THAT(build("symmetry:\n  - {keep: +x, at: 0.2 m}\n"),

@@ -35,7 +35,7 @@ TEST(SymmetryUnfold, AQuarterRunBecomesTheWholeSceneWithoutItsGhosts) {
   }
   EXPECT_DOUBLE_EQ(mass, 2.0);
   for (const auto m : set.i32(field::kMirrorOf)) EXPECT_EQ(m, -1);  // all of the whole scene
-  EXPECT_DOUBLE_EQ(sx, 0.0);  // the mass centre on the axis
+  EXPECT_DOUBLE_EQ(sx, 0.0);                                        // the mass centre on the axis
   EXPECT_DOUBLE_EQ(sy, 0.0);
 }
 
@@ -50,6 +50,30 @@ TEST(SymmetryUnfold, ALoadDoublesAlongThePlaneAndCancelsAcrossIt) {
   unfoldSymmetry(params, loads);
   EXPECT_EQ(loads.force[0][0][0], 6.0);
   EXPECT_EQ(loads.force[0][0][1], 0.0);
+  EXPECT_EQ(loads.force[0][0][2], -4.0);
+}
+
+// A slab (plane strain: two facing planes across y) stays folded: the slab is the scene, of
+// its own width; a third plane across x still unfolds, and the loads double only along it.
+TEST(SymmetryUnfold, ASlabStaysFoldedAndItsLoadsAreItsOwnWidths) {
+  RunParameters params;
+  params.symmetry_planes = {{0, 0.0, 1}, {1, 0.0, 1}, {1, 0.015, -1}};
+  ParticleSet set;
+  addStandardFields(set);
+  set.resize(1);
+  set.f64(field::kPosition, 0)[0] = 0.01, set.f64(field::kPosition, 1)[0] = 0.005;
+  unfoldSymmetry(params, set);
+  ASSERT_EQ(set.size(), 2u);  // itself and its image across x = 0 only
+  EXPECT_DOUBLE_EQ(set.f64(field::kPosition, 0)[1], -0.01);
+  EXPECT_DOUBLE_EQ(set.f64(field::kPosition, 1)[1], 0.005);
+  io::LoadSeries loads;
+  loads.walls = {"floor"};
+  loads.time = {0.1};
+  loads.step = {10};
+  loads.force = {{io::Force{3.0, 0.7, -2.0}}};
+  unfoldSymmetry(params, loads);
+  EXPECT_EQ(loads.force[0][0][0], 0.0);  // across x = 0: cancels
+  EXPECT_EQ(loads.force[0][0][1], 1.4);  // along x's plane, across the slab's: doubled only once
   EXPECT_EQ(loads.force[0][0][2], -4.0);
 }
 

@@ -7,10 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <numbers>
 
+#include "scree/core/error.h"
 #include "scree/core/mirror_images.h"
 #include "scree/core/particle_set.h"
 #include "scree/solver/solver.h"
@@ -125,6 +127,93 @@ TEST(SymmetryPlanes, AHalfTakesTheStepsOfTheWholeScene) {
 
 TEST(SymmetryPlanes, AQuarterTakesTheStepsOfTheWholeScene) {
   expectTheWholeScenesSteps({{0, 0.0, 1}, {1, 0.0, 1}});
+}
+
+// Plane strain: a slab between two facing planes across y (a layer infinite in y) whose
+// state does not depend on y. A slab 4 dp wide and one 12 dp wide are the same layer, so after
+// 40 steps each particle of the narrow one equals the particle of the same lattice site in
+// the wide one to rounding, and no particle moves across the slab. The block of the tests
+// above, 8 x 6 sites in x and z, its fields made even in y (vy, xy and yz zero); the floor 14
+// sites long and as deep behind each face as sphprep keeps it.
+ParticleSet slab(const RunParameters& p, int width_sites) {
+  const double dp = p.particle_spacing, m = test::latticeMass(p);
+  const int reach = static_cast<int>(std::ceil(2.2 * p.kernelSupportRadius() / dp));
+  ParticleSet set;
+  addStandardFields(set);
+  const auto add = [&](int i, int j, int k, ParticleKind kind) {
+    const double x = (i + 0.5) * dp, y = (j + 0.5) * dp, z = (k + 0.5) * dp;
+    test::addParticle(set, p, m, x, y, z, kind);
+    const std::size_t n = set.size() - 1;
+    set.i32(field::kId)[n] = ((k + 10) * 100 + (j + 50)) * 100 + (i + 50);
+    if (kind != kSand) return;
+    const double u = x / dp, w = z / dp;
+    set.f64(field::kVelocity, 0)[n] = 0.05 * u;
+    set.f64(field::kVelocity, 2)[n] = -0.02 * (1 + 0.1 * u * u);
+    set.f64(field::kDensity)[n] = p.material.density * (1 + 2e-4 * u * u + 1e-3 * w);
+    const double S[6] = {300 + 10 * u * u, -200, -100, 0, 0, -12 * u * w};
+    for (int c = 0; c < 6; ++c) set.f64(field::kDeviatoricStress, c)[n] = S[c];
+  };
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < width_sites; ++j)
+      for (int i = -4; i < 4; ++i) add(i, j, k, kSand);
+  for (int k = -3; k < 0; ++k)
+    for (int j = -reach; j < width_sites + reach; ++j)
+      for (int i = -7; i < 7; ++i) add(i, j, k, kWall);
+  return set;
+}
+
+TEST(SymmetryPlanes, ASlabIsPlaneStrainWhateverItsWidth) {
+  RunParameters narrow_params = blockParameters(), wide_params = narrow_params;
+  const double dp = narrow_params.particle_spacing;
+  narrow_params.symmetry_planes = {{1, 0.0, 1}, {1, 4 * dp, -1}};
+  wide_params.symmetry_planes = {{1, 0.0, 1}, {1, 12 * dp, -1}};
+  ParticleSet narrow = slab(narrow_params, 4), wide = slab(wide_params, 12);
+  Solver narrow_solver(narrow_params, narrow), wide_solver(wide_params, wide);
+  for (int s = 0; s < 40; ++s) {
+    narrow_solver.step();
+    wide_solver.step();
+  }
+  std::map<std::int32_t, std::size_t> at;
+  for (std::size_t i = 0; i < wide.size(); ++i)
+    if (wide.i32(field::kMirrorOf)[i] < 0) at[wide.i32(field::kId)[i]] = i;
+  std::size_t compared = 0;
+  double dx = 0, dv = 0, ds = 0, across = 0, moved = 0;
+  for (std::size_t i = 0; i < narrow.size(); ++i) {
+    if (narrow.i32(field::kKind)[i] != kSand || narrow.i32(field::kMirrorOf)[i] >= 0) continue;
+    const std::size_t w = at.at(narrow.i32(field::kId)[i]);
+    for (int c = 0; c < 3; ++c) {
+      dx = std::max(
+          dx, std::abs(narrow.f64(field::kPosition, c)[i] - wide.f64(field::kPosition, c)[w]));
+      dv = std::max(
+          dv, std::abs(narrow.f64(field::kVelocity, c)[i] - wide.f64(field::kVelocity, c)[w]));
+    }
+    for (int c = 0; c < 6; ++c)
+      ds = std::max(ds, std::abs(narrow.f64(field::kDeviatoricStress, c)[i] -
+                                 wide.f64(field::kDeviatoricStress, c)[w]));
+    across = std::max(across, std::abs(narrow.f64(field::kVelocity, 1)[i]));
+    moved = std::max(moved, std::abs(narrow.f64(field::kVelocity, 2)[i] + 0.02));
+    ++compared;
+  }
+  std::printf(
+      "slab 4 dp against 12 dp wide: position %.2g m, velocity %.2g m/s, stress %.2g Pa; "
+      "largest speed across the slab %.2g m/s (velocity change %.3g m/s)\n",
+      dx, dv, ds, across, moved);
+  EXPECT_EQ(compared, 8u * 4u * 6u);
+  EXPECT_LT(dx, 1e-15);
+  EXPECT_LT(dv, 1e-13);
+  EXPECT_LT(ds, 1e-9);
+  EXPECT_LT(across, 1e-13);
+  EXPECT_GT(moved, 1e-3);  // the forces did change the velocities the test compares
+}
+
+// Two planes on one axis closer than a list radius: the images across one face would need
+// images across the other.
+TEST(SymmetryPlanes, ASlabNarrowerThanTheListsReachIsRefused) {
+  RunParameters p = blockParameters();
+  const double dp = p.particle_spacing;
+  p.symmetry_planes = {{1, 0.0, 1}, {1, 2 * dp, -1}};  // 2 dp < 1.1 x 2.4 dp
+  ParticleSet set = slab(p, 2);
+  EXPECT_THROW(Solver(p, set), Error);
 }
 
 }  // namespace

@@ -9,6 +9,12 @@ std::int32_t mirrorIdOffset(std::size_t plane_index) {
   return static_cast<std::int32_t>(1) << (28 + static_cast<int>(plane_index));
 }
 
+bool isSlabPlane(const std::vector<SymmetryPlane>& planes, std::size_t plane_index) {
+  for (std::size_t k = 0; k < planes.size(); ++k)
+    if (k != plane_index && planes[k].axis == planes[plane_index].axis) return true;
+  return false;
+}
+
 double mirrorSign(int components, int c, int axis) {
   if (components == 3) return c == axis ? -1.0 : 1.0;
   if (components == 6) {

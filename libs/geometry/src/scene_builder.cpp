@@ -10,6 +10,7 @@
 #include "scree/core/config.h"
 #include "scree/core/error.h"
 #include "scree/core/log.h"
+#include "scree/core/mirror_images.h"
 #include "scree/geometry/mesh_parts.h"
 #include "scree/geometry/nearest_points.h"
 #include "scree/geometry/primitives.h"
@@ -120,6 +121,9 @@ struct PendingFill {
   // The share of the fill's lattice points on the simulated side of the symmetry planes: a
   // fill given its total mass gets that share of it.
   double kept_fraction = 1.0;
+  // The whole fill's thinnest body, measured before the cut (a slab or a half is thinner than
+  // the body it stands for).
+  std::optional<ThinnestBody> thinnest_whole;
 };
 
 // Removes the sand closer than `clearance` to any wall particle: such sand sits inside the
@@ -163,8 +167,17 @@ void cutWallsToSimulatedSide(const ConfigNode& root, const RunParameters& params
   // The walls, all together, must be their own mirror image (one wall may be another's).
   std::vector<LatticePoint> all;
   for (const auto& w : walls) all.insert(all.end(), w.points.begin(), w.points.end());
-  for (const auto& plane : params.symmetry_planes)
-    if (const std::string text = mirrorWarning("the walls", mirrorMismatch(all, plane, dp), plane);
+  // A slab's face is checked only where the run keeps walls: a wall need not mirror itself
+  // across the slab's faces beyond the other planes' cut.
+  const auto& planes = params.symmetry_planes;
+  std::vector<LatticePoint> kept = all;
+  cutToSimulatedSide(kept, planes, depth);
+  for (std::size_t k = 0; k < planes.size(); ++k)
+    if (const std::string text =
+            mirrorWarning("the walls",
+                          isSlabPlane(planes, k) ? mirrorMismatch(kept, planes[k], dp, depth)
+                                                 : mirrorMismatch(all, planes[k], dp),
+                          planes[k]);
         !text.empty() && !wall_parts.empty()) {
       log::warn(text);
       wall_parts.front().details.push_back("warning: " + text);
@@ -196,7 +209,7 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
   std::vector<PendingFill> fills;
   std::vector<MeshPartReport> fill_reports;
   for (const ConfigNode& f : root.list("fills")) {
-    PendingFill fill{f, {}, {}, {}, {}, {}, 1.0};
+    PendingFill fill{f, {}, {}, {}, {}, {}, 1.0, {}};
     fill.name = f.string("name", "fill" + std::to_string(fills.size()));
     MeshPartReport mesh_report;
     const bool mesh = isMeshPart(f);
@@ -241,11 +254,18 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
   // Mirror planes: the sand behind them is left out. The sand, all fills together, must be
   // its own mirror image (else the run is of the mirrored twin: a warning that says so).
   params.symmetry_planes = parseSymmetry(root, dp);
+  checkSlabWidths(root, params.symmetry_planes, params.neighbourListRadius());
   if (!params.symmetry_planes.empty()) {
     std::vector<LatticePoint> sand;
     for (const auto& fill : fills) sand.insert(sand.end(), fill.points.begin(), fill.points.end());
-    for (const auto& plane : params.symmetry_planes)
-      if (const std::string w = mirrorWarning("the sand", mirrorMismatch(sand, plane, dp), plane);
+    const auto& planes = params.symmetry_planes;
+    for (std::size_t k = 0; k < planes.size(); ++k)
+      if (const std::string w = mirrorWarning(
+              "the sand",
+              mirrorMismatch(sand, planes[k], dp,
+                             isSlabPlane(planes, k) ? params.neighbourListRadius()
+                                                    : std::numeric_limits<double>::infinity()),
+              planes[k]);
           !w.empty()) {
         log::warn(w);
         fills.front().details.push_back("warning: " + w);
@@ -258,6 +278,7 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
                      "a symmetry plane mirrors the cubic lattice only: give this fill "
                      "'packing: cubic' or leave out symmetry:");
     const double before = static_cast<double>(fill.points.size());
+    fill.thinnest_whole = thinnestBody(fill.points, fill.lattice.layerSpacing());
     cutToSimulatedSide(fill.points, params.symmetry_planes, 0.0);
     fill.kept_fraction = static_cast<double>(fill.points.size()) / before;
     std::string sides;
@@ -376,7 +397,9 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
       fill.node.fail("k0", "must be from 0 to 1 (sigma_h / sigma_v); leave it out for nu/(1 - nu)");
     appendParticles(scene.particles, fill.points, kSand, -1, m, rho0);
     scene.parts.push_back({fill.name, "fill", fill.points.size(), m * n, fill.details, {}});
-    scene.parts.back().thinnest = thinnestBody(fill.points, fill.lattice.layerSpacing());
+    scene.parts.back().thinnest = fill.thinnest_whole
+                                      ? *fill.thinnest_whole
+                                      : thinnestBody(fill.points, fill.lattice.layerSpacing());
     const double half = 0.5 * fill.lattice.layerSpacing();
     for (const auto& p : fill.points) {
       zmin = std::min(zmin, p.position[2] - half);

@@ -45,10 +45,23 @@ std::vector<SymmetryPlane> parseSymmetry(const ConfigNode& root, double dp) {
                     std::ceil(steps) * dp);
       entry.fail("at", buf);
     }
-    for (const auto& other : planes)
-      if (other.axis == plane.axis)
-        entry.fail("keep", std::string("a second plane across ") + kAxisNames[plane.axis] +
-                               ": one mirror plane per axis");
+    // A second plane on an axis must face the first across a slab (plane strain): keep +x at
+    // the lower coordinate, keep -x at the higher.
+    if (std::count_if(planes.begin(), planes.end(),
+                      [&](const SymmetryPlane& o) { return o.axis == plane.axis; }) >= 2)
+      entry.fail("keep", std::string("a third plane across ") + kAxisNames[plane.axis] +
+                             ": at most two, facing each other");
+    for (const auto& other : planes) {
+      if (other.axis != plane.axis) continue;
+      const SymmetryPlane& low = other.side > 0 ? other : plane;
+      const SymmetryPlane& high = other.side > 0 ? plane : other;
+      if (other.side == plane.side || !(high.position > low.position)) {
+        const std::string a = kAxisNames[plane.axis];
+        entry.fail("keep", "a second plane across " + a +
+                               " must face the first across a slab (plane strain): keep +" + a +
+                               " at the lower " + a + ", keep -" + a + " at the higher");
+      }
+    }
     planes.push_back(plane);
   }
   return planes;
@@ -65,14 +78,33 @@ double sideDistance(const SymmetryPlane& plane, const Vec3& p) {
   return plane.side * (p[static_cast<std::size_t>(plane.axis)] - plane.position);
 }
 
+void checkSlabWidths(const ConfigNode& root, const std::vector<SymmetryPlane>& planes,
+                     double list_radius) {
+  for (const auto& low : planes)
+    for (const auto& high : planes)
+      if (low.axis == high.axis && low.side > 0 && high.side < 0 &&
+          high.position - low.position < list_radius * (1 - 1e-9)) {
+        char buf[400];
+        const char* a = kAxisNames[low.axis];
+        std::snprintf(buf, sizeof buf,
+                      "the slab between %s = %.6g m and %s = %.6g m is %.6g m wide, narrower "
+                      "than the neighbour lists' reach (%.6g m: 1.1 kernel supports): move the "
+                      "planes at least %.6g m apart",
+                      a, low.position, a, high.position, high.position - low.position, list_radius,
+                      list_radius);
+        root.fail("symmetry", buf);
+      }
+}
+
 MirrorMismatch mirrorMismatch(const std::vector<LatticePoint>& points, const SymmetryPlane& plane,
-                              double dp) {
+                              double dp, double within) {
   MirrorMismatch m;
-  m.total = points.size();
   if (points.empty()) return m;
   const NearestPoints near(points, dp);
   const auto a = static_cast<std::size_t>(plane.axis);
   for (const auto& p : points) {
+    if (std::abs(sideDistance(plane, p.position)) > within) continue;
+    ++m.total;
     Vec3 image = p.position;
     image[a] = 2.0 * plane.position - image[a];
     if (near.distance(image) > 1e-6 * dp) {

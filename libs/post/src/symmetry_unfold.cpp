@@ -19,7 +19,9 @@ void unfoldSymmetry(const RunParameters& params, ParticleSet& particles) {
       if (mirror_of[i] < 0) real.push_back(static_cast<std::uint32_t>(i));
     particles.keep(real);
   }
+  // A slab's two planes stay folded: the slab is the plane-strain scene (isSlabPlane).
   for (std::size_t k = 0; k < params.symmetry_planes.size(); ++k) {
+    if (isSlabPlane(params.symmetry_planes, k)) continue;
     std::vector<std::uint32_t> all(particles.size());
     std::iota(all.begin(), all.end(), 0u);
     appendMirrorImages(particles, all, params.symmetry_planes, k);
@@ -33,12 +35,16 @@ void unfoldSymmetry(const RunParameters& params, ParticleSet& particles) {
 }
 
 void unfoldSymmetry(const RunParameters& params, io::LoadSeries& loads) {
+  const auto& planes = params.symmetry_planes;
   for (auto& row : loads.force)
     for (auto& f : row)
-      for (const auto& plane : params.symmetry_planes)
+      for (std::size_t k = 0; k < planes.size(); ++k) {
+        if (isSlabPlane(planes, k)) continue;  // the slab's loads are its own width's
+        const SymmetryPlane& plane = planes[k];
         for (int c = 0; c < 3; ++c)
           f[static_cast<std::size_t>(c)] =
               c == plane.axis ? 0.0 : 2.0 * f[static_cast<std::size_t>(c)];
+      }
 }
 
 }  // namespace scree::post

@@ -19,13 +19,8 @@ namespace {
 // No particle moves by more than kStepTravel * support / 2 in one step (a time step bound in
 // stableTimeStep): the wall-crossing check relies on it (solver_guards.cpp).
 constexpr double kStepTravel = 0.025;
-// Verlet lists: the neighbour lists hold every pair within support * (1 + kListSkin), and the
-// cells have that side. They stay valid while no pair has closed by more than the skin, that
-// is while twice the largest displacement since the lists were built, plus one more step's
-// travel, stays within kListSkin * support; then the particles are sorted and the lists
-// rebuilt. A larger skin rebuilds less often but lists more pairs that the passes reject
-// (docs/performance.md has the measured trade-off).
-constexpr double kListSkin = 0.1;
+// The lists' skin (run_parameters.h).
+constexpr double kListSkin = kNeighbourListSkin;
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Symmetry planes: ghost particles (Libersky, Petschek, Carney, Hipp & Allahdadi 1993, J.
-// Comput. Phys. 109, 67, their mirror boundary). The sand within a list radius of a plane
+// Comput. Phys. 109, 67, their mirror boundary). Two planes on one axis face each other across
+// a slab (plane strain) at least a list radius wide. The sand within a list radius of a plane
 // (kMirrorBandRadii) gets a mirror image across it, made at each sort (images of images across a
 // second plane give a quarter scene its corner), and each wall behind a plane takes the state
 // of the wall it mirrors in front (density, a Coulomb wall's load: sums over the sand within
@@ -27,7 +28,19 @@ constexpr double kMirrorBandRadii = 1.0;
 }  // namespace
 
 void Solver::declareMirrorImages() {
-  if (params_.symmetry_planes.size() > 3) throw Error("solver: more than three symmetry planes");
+  const auto& planes = params_.symmetry_planes;
+  if (planes.size() > 3) throw Error("solver: more than three symmetry planes");
+  // A slab (two planes on one axis, facing) at least a list radius wide: the images across
+  // one face then never reach the other, so none needs an image of an image across both.
+  for (const auto& low : planes)
+    for (const auto& high : planes)
+      if (&low != &high && low.axis == high.axis &&
+          !(low.side > 0 && high.side < 0 ? high.position - low.position >= cell_size_ * (1 - 1e-9)
+                                          : low.side != high.side))
+        throw Error(
+            "solver: two symmetry planes on one axis must face each other across a slab "
+            "at least a neighbour-list radius wide (" +
+            std::to_string(cell_size_) + " m)");
   const bool resumed = particles_.hasField(field::kMirrorOf);  // a checkpoint's, images too
   const auto ids = particles_.i32(field::kId);
   for (std::size_t i = 0; i < ids.size(); ++i) {

@@ -31,6 +31,11 @@ std::int32_t mirrorIdOffset(std::size_t plane_index);
 void appendMirrorImages(ParticleSet& set, std::span<const std::uint32_t> sources,
                         const std::vector<SymmetryPlane>& planes, std::size_t plane_index);
 
+// True where plane k shares its axis with another plane: the two face each other across a
+// slab (sphprep allows no other pair), a plane-strain scene of the slab's width: no image of
+// the slab is the whole scene, so sphpost leaves that axis folded.
+bool isSlabPlane(const std::vector<SymmetryPlane>& planes, std::size_t plane_index);
+
 // The sign a vector's component c (0-2) or a symmetric tensor's (6 components) takes across
 // a plane normal to `axis`.
 double mirrorSign(int components, int c, int axis);

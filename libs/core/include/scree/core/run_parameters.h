@@ -35,6 +35,14 @@ struct SymmetryPlane {
   int side = 1;         // +1 or -1
 };
 
+// Verlet lists: the neighbour lists hold every pair within support * (1 + kNeighbourListSkin),
+// and the cells have that side. They stay valid while no pair has closed by more than the
+// skin, that is while twice the largest displacement since the lists were built, plus one more
+// step's travel, stays within the skin; then the particles are sorted and the lists rebuilt. A
+// larger skin rebuilds less often but lists more pairs that the passes reject
+// (docs/performance.md has the measured trade-off).
+inline constexpr double kNeighbourListSkin = 0.1;
+
 struct RunParameters {
   std::string case_name;
   std::string case_hash;  // hash of the case text with overrides
@@ -159,6 +167,9 @@ struct RunParameters {
   std::vector<SymmetryPlane> symmetry_planes;
 
   double kernelSupportRadius() const;  // the kernel's support (models.h) at h
+  // The solver's neighbour lists hold every pair within this: the support times
+  // (1 + kNeighbourListSkin).
+  double neighbourListRadius() const { return kernelSupportRadius() * (1.0 + kNeighbourListSkin); }
   double smoothingLength() const { return smoothing_ratio * particle_spacing; }
   // Fastest elastic wave, sqrt((K + 4 G / 3) / rho0) (SPEC section 3): the time step's.
   double soundSpeed() const;
