@@ -433,7 +433,10 @@ int run(const RunOptions& opt) {
                       "v_max %.3g m/s  ETA %s",
                       solver.time(), params.end_time, solver.stepCount(), solver.lastStats().dt,
                       rate, solver.lastStats().max_speed, formatDuration(eta).c_str());
-        log::progress(line);
+        std::string text = line;
+        if (params.sleep_speed > 0)
+          text += "  asleep " + std::to_string(solver.sleepingParticles());
+        log::progress(text);
       }
     }
   } catch (const solver::GuardError& e) {

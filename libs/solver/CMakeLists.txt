@@ -6,6 +6,7 @@ add_library(scree_solver
   src/solver.cpp
   src/solver_guards.cpp
   src/solver_mirror.cpp
+  src/solver_sleep.cpp
 )
 add_library(scree::solver ALIAS scree_solver)
 target_include_directories(scree_solver PUBLIC include)

@@ -14,20 +14,22 @@ add_executable(solver_tests
   stress_diffusion_test.cpp
   threads_test.cpp
   viscosity_test.cpp
+  sleep_test.cpp
   whole_run_test.cpp
 )
 # scree::post for the rest criterion (rest.h) that sphpost and the whole-run tests share.
 target_link_libraries(solver_tests PRIVATE scree::solver scree::post scree_warnings
                                            GTest::gtest_main)
 # One executable, three tiers (STYLE.md lesson 11): the pure-function checks are `unit`; the
-# whole-solver runs against closed forms (SolverPhysics.*, WholeRun.*, Threads.*) are
+# whole-solver runs against closed forms (SolverPhysics.*, WholeRun.*, Threads.*, Sleep.*) are
 # `reference` and take seconds; KnownFailure.* (beside them in those files) assert what the
 # physics should give where today's solver does not (issue 15): ctest expects each to fail
 # (WILL_FAIL, label known_failure) and reports it failed once one passes. Then move that test
 # out of KnownFailure and into the suite it belongs to.
-gtest_discover_tests(solver_tests TEST_FILTER "-SolverPhysics.*:WholeRun.*:Threads.*:KnownFailure.*"
+gtest_discover_tests(solver_tests
+                     TEST_FILTER "-SolverPhysics.*:WholeRun.*:Threads.*:Sleep.*:KnownFailure.*"
                      PROPERTIES LABELS unit)
-gtest_discover_tests(solver_tests TEST_FILTER "SolverPhysics.*:WholeRun.*:Threads.*"
+gtest_discover_tests(solver_tests TEST_FILTER "SolverPhysics.*:WholeRun.*:Threads.*:Sleep.*"
                      PROPERTIES LABELS reference TIMEOUT 300)
 gtest_discover_tests(solver_tests TEST_FILTER "KnownFailure.*" TEST_LIST solver_known_failures
                      PROPERTIES WILL_FAIL TRUE TIMEOUT 900)

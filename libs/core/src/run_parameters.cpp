@@ -97,6 +97,8 @@ RunParameters parseRunParameters(const ConfigNode& root) {
       t.quantity("load_interval", dim::kTime, p.output_interval / 100, Bounds::nonNegative());
   p.stop_at_rest = t.boolean("stop_at_rest", p.stop_at_rest);
   p.rest_hold = t.quantity("rest_hold", dim::kTime, p.rest_hold, Bounds::nonNegative());
+  p.sleep_speed = t.quantity("sleep_speed", dim::kSpeed, p.sleep_speed, Bounds::nonNegative());
+  p.sleep_hold = t.quantity("sleep_hold", dim::kTime, p.sleep_hold, Bounds::nonNegative());
   p.gravity = root.vector3("gravity", dim::kAcceleration, p.gravity);
   const bool no_gravity = !(
       p.gravity[0] * p.gravity[0] + p.gravity[1] * p.gravity[1] + p.gravity[2] * p.gravity[2] > 0);
@@ -235,6 +237,10 @@ std::string toJson(const RunParameters& p) {
       {"wall_names", p.wall_names},
       {"wall_friction_angles", p.wall_friction_angles},
   };
+  if (p.sleep_speed > 0) {  // only where on: a run without it stores what it always did
+    j["sleep_speed"] = p.sleep_speed;
+    j["sleep_hold"] = p.sleep_hold;
+  }
   if (!p.symmetry_planes.empty()) {
     json planes = json::array();
     for (const auto& s : p.symmetry_planes)
@@ -309,6 +315,8 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
     p.rest_speed = j.at("rest_speed");
     p.stop_at_rest = j.value("stop_at_rest", false);
     p.rest_hold = j.value("rest_hold", 0.1);
+    p.sleep_speed = j.value("sleep_speed", 0.0);
+    p.sleep_hold = j.value("sleep_hold", 0.1);
     // Scenes written before these keys existed: the defaults.
     p.guard_action = modelFromJson<GuardAction>(j, "guard_action", GuardAction::stop, file);
     p.wall_names = j.at("wall_names").get<std::vector<std::string>>();

@@ -55,6 +55,11 @@ Solver::Solver(const RunParameters& params, ParticleSet& particles)
     artificial_epsilon_ = params_.artificial_stress_epsilon;
   }
   if (!params_.symmetry_planes.empty()) declareMirrorImages();
+  if (params_.sleep_speed > 0 && summation_)
+    throw Error(
+        "solver: time.sleep_speed needs density.model continuity (a summed density would "
+        "need the sleepers' pairs with each other)");
+  declareSleepFields();
   // The integrator's own per-particle fields (kept where a checkpoint brought them back).
   std::visit([&](auto& integrator) { integrator.declareFields(particles_); }, integrator_);
   resizeScratch();
@@ -170,14 +175,18 @@ void Solver::sortParticles() {
   // nothing. What a wall sums from other walls never changes (walls do not move): with summed
   // density it is summed here, once per sort (sumWallDensities), and the passes add the sand's
   // share; with integrated density a wall's continuity term comes from the sand's pairs.
+  if (!params_.symmetry_planes.empty()) findImageSources();
+  // Sleeping sand (solver_sleep.cpp): no pair of two sleepers is listed.
+  updateSleep();
+  const bool sleep = !sleeping_.empty();
   neighbours_.build(
       grid_, particles_.f64(field::kPosition, 0).data(), particles_.f64(field::kPosition, 1).data(),
       particles_.f64(field::kPosition, 2).data(), cell_size_,
       [&](std::uint32_t p) { return kind[p] == kSand; },
       [&](std::uint32_t owner, std::uint32_t j) {
-        return j != owner && (kind[j] != kSand || j > owner);
+        return j != owner &&
+               (kind[j] != kSand || (j > owner && !(sleep && sleeping_[owner] && sleeping_[j])));
       });
-  if (!params_.symmetry_planes.empty()) findImageSources();
   neighbours_.colour(active_);
   if (summation_) std::visit([&](const auto& kernel) { sumWallDensities(kernel); }, kernel_);
   lists_current_ = true;
@@ -227,6 +236,7 @@ double Solver::stableTimeStep(const State& s, const Derivatives& d) {
   for (std::int64_t a = 0; a < na; ++a) {
     const std::int64_t i = active_[static_cast<std::size_t>(a)];
     if (fields_.kind[i] != kSand || (!image_.empty() && image_[i])) continue;
+    if (!sleeping_.empty() && sleeping_[i]) continue;  // frozen: its sums are partial
     const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
     const double a2 = d.ax[i] * d.ax[i] + d.ay[i] * d.ay[i] + d.az[i] * d.az[i];
     vmax2 = std::max(vmax2, v2);
@@ -279,6 +289,7 @@ void Solver::step() {
       },
       kernel_, wall_, integrator_);
   if (!images_.empty()) refreshMirrorImages(currentState());  // frames see exact images
+  markActiveSandQuiet();
   const double t2 = wallSeconds();
   phases_.integrate += t2 - t1 - (phases_.forces + phases_.stress - evaluations0);
   checkGuards();

@@ -27,6 +27,8 @@ class StepPhysics {
   const Derivatives& derivatives() const { return s_.fields_.deriv; }
   const std::vector<std::uint32_t>& active() const { return s_.active_; }
   bool isSand(std::uint32_t i) const { return s_.fields_.kind[i] == kSand; }
+  // A sleeping sand particle (time.sleep_speed): not stepped, its state frozen.
+  bool asleep(std::uint32_t i) const { return !s_.sleeping_.empty() && s_.sleeping_[i] != 0; }
   // Every particle's fields, for an integrator's own (declareFields).
   ParticleSet& particles() { return s_.particles_; }
   // density.model summation: evaluate() sums the density of the state it is given.

@@ -76,6 +76,10 @@ inline constexpr std::string_view kId = "id";          // original index, stable
 // N, walls: the force the sand's pairs put on the wall particle (frames only; sphrun adds it,
 // the solver fills it with the frame's other derived fields); zero for sand.
 inline constexpr std::string_view kWallForce = "wall_force";
+// Sleeping sand (time.sleep_speed > 0 only): 1 for a particle the solver does not step, and
+// the time from which it has been slower than the sleep speed, s (checkpoints only).
+inline constexpr std::string_view kAsleep = "asleep";
+inline constexpr std::string_view kQuietSince = "quiet_since";
 }  // namespace field
 
 enum ParticleKind : std::int32_t { kSand = 0, kWall = 1 };

@@ -161,6 +161,13 @@ struct RunParameters {
   // time.end.
   bool stop_at_rest = false;
   double rest_hold = 0.1;  // s (time.rest_hold; sphpost's default hold)
+  // time.sleep_speed (0: off) and time.sleep_hold: a sand particle slower than sleep_speed
+  // for sleep_hold, with no faster sand in the cells about it, sleeps: it is not stepped, its
+  // state is frozen (its velocity zero), and pairs of two sleepers are not evaluated, until
+  // sand faster than sleep_speed comes within a cell of it (the solver decides at each sort:
+  // solver_sleep.cpp).
+  double sleep_speed = 0;   // m/s
+  double sleep_hold = 0.1;  // s
 
   std::vector<std::string> wall_names;
   // Mirror planes (set by sphprep from symmetry:); empty: the scene is simulated whole.

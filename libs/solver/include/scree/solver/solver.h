@@ -89,6 +89,8 @@ class Solver {
   // Chunks the pair passes were cut into at the last sort, and their colours (the chunks of
   // one colour run at once): NeighbourList::colour.
   std::size_t pairChunks() const { return neighbours_.chunkCount(); }
+  // Sand particles asleep after the last sort (time.sleep_speed; mirror images counted).
+  std::size_t sleepingParticles() const { return sleepers_; }
   int pairColours() const { return neighbours_.colourCount(); }
 
  private:
@@ -120,6 +122,11 @@ class Solver {
   void findImageSources();
   void findWallImages();  // once: wall_image_ids_
   void refreshMirrorImages(const State& s);
+  // Sleeping sand (solver_sleep.cpp): its fields, the decision at each sort, and the quiet
+  // time of the sand that moved in a step.
+  void declareSleepFields();
+  void updateSleep();
+  void markActiveSandQuiet();
   void resizeScratch();                            // to particles_.size()
   void prepareStress(const State& s);              // pressure and inv_rho2
   double pressureOf(double rho, bool sand) const;  // equation of state, cut
@@ -176,6 +183,11 @@ class Solver {
   std::vector<std::uint32_t> wall_images_;
   std::vector<std::pair<std::int32_t, std::int32_t>> wall_image_ids_;
   bool wall_images_found_ = false;
+  // Sleeping sand after the last sort: 1 per sleeper (empty with time.sleep_speed 0), how
+  // many, and the cells within one of awake sand faster than the sleep speed.
+  std::vector<std::uint8_t> sleeping_;
+  std::size_t sleepers_ = 0;
+  std::vector<std::uint8_t> cells_near_fast_;
 };
 
 }  // namespace scree::solver

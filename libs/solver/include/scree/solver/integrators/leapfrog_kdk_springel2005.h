@@ -104,6 +104,13 @@ class LeapfrogKdk_Springel2005 {
 #pragma omp parallel for schedule(static) reduction(max : travel2)
     for (std::int64_t a = 0; a < na; ++a) {
       const std::uint32_t i = active[static_cast<std::size_t>(a)];
+      if (p.asleep(i)) {  // a sleeper's state is frozen: its predicted state is its state
+        half.x[i] = cur.x[i], half.y[i] = cur.y[i], half.z[i] = cur.z[i];
+        half.vx[i] = half.vy[i] = half.vz[i] = 0.0;
+        half.rho[i] = cur.rho[i];
+        for (int k = 0; k < 6; ++k) half.s[k][i] = cur.s[k][i];
+        continue;
+      }
       half.rho[i] = 2.0 * c.rho[i] - cur.rho[i];
       if (p.isSand(i)) {
         const double vx = c.vx[i], vy = c.vy[i], vz = c.vz[i];
@@ -133,6 +140,7 @@ class LeapfrogKdk_Springel2005 {
 #pragma omp parallel for schedule(static) reduction(+ : normal_force)
     for (std::int64_t a = 0; a < na; ++a) {
       const std::uint32_t i = active[static_cast<std::size_t>(a)];
+      if (p.asleep(i)) continue;
       const double rho = summed ? half.rho[i] : c.rho[i] + hdt * d.drho[i];
       if (!p.isSand(i)) {
         cur.rho[i] = rho;
@@ -185,6 +193,7 @@ class LeapfrogKdk_Springel2005 {
 #pragma omp parallel for schedule(static)
     for (std::int64_t a = 0; a < na; ++a) {
       const std::uint32_t i = active[static_cast<std::size_t>(a)];
+      if (p.asleep(i)) continue;  // its carried state: at rest (solver_sleep.cpp)
       const double rho = cur.rho[i] + hdt * d.drho[i];
       if (!p.isSand(i)) {
         c.rho[i] = rho;

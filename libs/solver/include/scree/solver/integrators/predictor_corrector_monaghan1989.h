@@ -53,6 +53,13 @@ class PredictorCorrector_Monaghan1989 {
 #pragma omp parallel for schedule(static)
     for (std::int64_t a = 0; a < na; ++a) {
       const std::uint32_t i = active[static_cast<std::size_t>(a)];
+      if (p.asleep(i)) {  // a sleeper's state is frozen: its half-step state is its state
+        half.x[i] = cur.x[i], half.y[i] = cur.y[i], half.z[i] = cur.z[i];
+        half.vx[i] = half.vy[i] = half.vz[i] = 0.0;
+        half.rho[i] = cur.rho[i];
+        for (int c = 0; c < 6; ++c) half.s[c][i] = cur.s[c][i];
+        continue;
+      }
       half.rho[i] = cur.rho[i] + hdt * d.drho[i];
       if (p.isSand(i)) {
         half.x[i] = cur.x[i] + hdt * cur.vx[i];
@@ -78,6 +85,7 @@ class PredictorCorrector_Monaghan1989 {
 #pragma omp parallel for schedule(static) reduction(+ : normal_force) reduction(max : travel2)
     for (std::int64_t a = 0; a < na; ++a) {
       const std::uint32_t i = active[static_cast<std::size_t>(a)];
+      if (p.asleep(i)) continue;
       cur.rho[i] += dt * d.drho[i];
       if (!p.isSand(i)) continue;
       normal_force += p.mass(i) * p.normalPush(i);
