@@ -16,7 +16,8 @@
 namespace scree::solver {
 namespace {
 
-RunParameters pileParameters(double sleep_speed) {
+RunParameters pileParameters(double sleep_speed,
+                             Integrator integrator = Integrator::predictor_corrector) {
   RunParameters p = test::baseParameters(0.01, DensityModel::continuity);
   p.boundary_model = WallModel::coulomb;
   p.wall_friction_angle = 25 * std::numbers::pi / 180;
@@ -28,6 +29,7 @@ RunParameters pileParameters(double sleep_speed) {
   p.gravity = {0, 0, -9.81};
   p.sleep_speed = sleep_speed;
   p.sleep_hold = 0.05;
+  p.integrator = integrator;
   return p;
 }
 
@@ -98,9 +100,10 @@ double meanHeight(const ParticleSet& set, std::size_t from, std::size_t to) {
 // 0.4 s every grain is where the always-awake run has it to 0.1 dp, and the mean heights of
 // the pile and of the block agree to 1 %. Measured: 512 of 512 asleep at 0.1 s, none at
 // 0.15 s; the worst grain 0.025 dp off, the mean height 6e-6 m (0.03 %).
-TEST(Sleep, APileSleepsWakesWhenHitAndEndsAsTheAwakeRun) {
+void expectSleepThenWakeAsTheAwakeRun(Integrator integrator) {
   std::size_t pile = 0;
-  const RunParameters awake_p = pileParameters(0), sleep_p = pileParameters(0.005);
+  const RunParameters awake_p = pileParameters(0, integrator),
+                      sleep_p = pileParameters(0.005, integrator);
   ParticleSet awake = pileAndBlock(awake_p, pile), sleepy = pileAndBlock(sleep_p, pile);
   const std::size_t sand = pile + 27;
   Solver a(awake_p, awake), s(sleep_p, sleepy);
@@ -127,6 +130,15 @@ TEST(Sleep, APileSleepsWakesWhenHitAndEndsAsTheAwakeRun) {
   EXPECT_LT(worst, 0.1 * dp);
   EXPECT_NEAR(pile_s, pile_a, 0.01 * pile_a);
   EXPECT_NEAR(block_s, block_a, 0.01 * block_a);
+}
+
+TEST(Sleep, APileSleepsWakesWhenHitAndEndsAsTheAwakeRun) {
+  expectSleepThenWakeAsTheAwakeRun(Integrator::predictor_corrector);
+}
+
+// The leapfrog carries a half-step state: a sleeper's is set to rest (solver_sleep.cpp).
+TEST(Sleep, TheLeapfrogsPileSleepsWakesWhenHitAndEndsAsTheAwakeRun) {
+  expectSleepThenWakeAsTheAwakeRun(Integrator::leapfrog);
 }
 
 // Sleeping is decided on the particles' own fields at each sort: the same bits on one and two
