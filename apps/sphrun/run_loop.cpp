@@ -321,9 +321,13 @@ int run(const RunOptions& opt) {
   post::PhysicsChecks checks(params.gravity, params.particle_spacing);
   if (opt.resume) {
     const io::FrameInfo& first = frames.infos().front();
-    checks.addFrame(
-        first.time,
-        post::sandPoints(io::readFrame(frames.path(io::frameFileName(first.index))).particles));
+    const std::string path = frames.path(io::frameFileName(first.index));
+    try {
+      checks.addFrame(first.time, post::sandPoints(io::readFrame(path).particles));
+    } catch (const Error& e) {  // a diagnosis only: the run goes on from the checkpoint
+      log::warn(std::string("physics check: the first frame could not be read (") + e.what() +
+                "): the energy is measured from the checkpoint's state instead");
+    }
   }
   auto checkPhysics = [&] {
     const post::PhysicsChecks::News news =
@@ -381,9 +385,20 @@ int run(const RunOptions& opt) {
   std::vector<post::RestSample> rest_samples;
   if (params.stop_at_rest) {
     if (opt.resume) {
-      for (const auto& info : frames.infos())
-        rest_samples.push_back(restSample(
-            info.time, io::readFrame(frames.path(io::frameFileName(info.index))).particles));
+      // A frame that cannot be read leaves its sample out (the rest rule then sees fewer
+      // frames), with a warning: it is no reason to stop the run.
+      std::size_t unread = 0;
+      for (const auto& info : frames.infos()) {
+        try {
+          rest_samples.push_back(restSample(
+              info.time, io::readFrame(frames.path(io::frameFileName(info.index))).particles));
+        } catch (const Error& e) {
+          if (unread++ == 0)
+            log::warn(std::string("time.stop_at_rest: a frame could not be read (") + e.what() +
+                      "): its rest sample is left out");
+        }
+      }
+      if (rest_samples.empty()) rest_samples.push_back(restSample(solver.time(), particles));
     } else {
       rest_samples.push_back(restSample(solver.time(), particles));
     }
