@@ -37,7 +37,11 @@ int main(int argc, char** argv) {
       "time, particle id and position. With guards.action: warn in the case, guards 11, 13\n"
       "and 14 warn instead (the first 3 of each printed, all counted in the log at every\n"
       "frame and at the end) and the run goes on; a particle that left the domain is\n"
-      "removed. 10 and 12 always stop."};
+      "removed. 10 and 12 always stop.\n"
+      "Physics checks on every frame, logged the first time one fails (the run goes on;\n"
+      "sphpost reports them): energy gained (the sand's kinetic plus gravitational energy\n"
+      "above the first frame's by more than 1 % of m|g|H: lower time.cfl) and clumping\n"
+      "(sand pairs closer than dp/2)."};
   scree::app::RunOptions opt;
   int threads = 0;
   bool quiet = false;
