@@ -12,7 +12,7 @@
 // A sleeper is not stepped (its position, velocity, density and stress frozen), and pairs of
 // two sleepers are not listed; its pairs with awake sand and with walls are, so an awake
 // neighbour feels its frozen stress and a wall its load.
-#include <cmath>
+#include <algorithm>
 
 #include "scree/core/particle_set.h"
 #include "scree/solver/integrators/leapfrog_kdk_springel2005.h"
