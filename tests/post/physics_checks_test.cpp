@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <vector>
 
 namespace scree::post {
 namespace {
@@ -102,6 +103,33 @@ TEST(PhysicsChecks, FreeFallGainsNothingAndAFasterFallIsEnergyGained) {
       EXPECT_DOUBLE_EQ(checks.result().energy_gain_time, 0.1);
     }
     EXPECT_EQ(checks.result().close_pairs, 0);
+  }
+}
+
+// Sand that leaves the run keeps the energy it had in its last frame. Grain 2 starts at
+// z = -0.5 m, comes to rest at -1 m (friction took m g 0.5 m) and leaves through an open
+// boundary: counted by id, E stays below the start; without ids its departure removes its
+// (negative) energy and the rest reads as a gain of m g 0.5 m = 4.905 J, 0.4167 of
+// m |g| H (2 kg, H = 0.6 m, the first frame's extent).
+TEST(PhysicsChecks, SandThatLeavesKeepsItsEnergy) {
+  const auto frame = [](std::vector<double> z, bool ids) {
+    SandPoints s;
+    s.z = std::move(z);
+    s.x.assign(s.z.size(), 0.0);
+    s.y.assign(s.z.size(), 0.0);
+    s.mass.assign(s.z.size(), 1.0);
+    s.speed.assign(s.z.size(), 0.0);
+    if (ids)
+      for (std::size_t i = 0; i < s.z.size(); ++i) s.id.push_back(static_cast<std::int32_t>(i + 1));
+    return s;
+  };
+  for (const bool ids : {true, false}) {
+    PhysicsChecks checks(kGravity, 0.01);
+    checks.addFrame(0.0, frame({0.1, -0.5}, ids));
+    checks.addFrame(0.1, frame({0.1, -1.0}, ids));
+    checks.addFrame(0.2, frame({0.1}, ids));
+    EXPECT_NEAR(checks.result().energy_gain, ids ? 0.0 : 4.905 / (2 * 9.81 * 0.6), 1e-12)
+        << (ids ? "with ids" : "without ids");
   }
 }
 

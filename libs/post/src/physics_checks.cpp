@@ -86,7 +86,21 @@ PhysicsChecks::PhysicsChecks(const std::array<double, 3>& gravity, double partic
 
 PhysicsChecks::News PhysicsChecks::addFrame(double time, const SandPoints& sand) {
   const bool gained_before = result_.energyGained(), clumped_before = result_.clumped();
-  const double e = sandEnergy(sand, gravity_).total();
+  double e = sandEnergy(sand, gravity_).total();
+  if (sand.id.size() == sand.size()) {
+    // Sand that left since the last frame keeps the energy it had there.
+    std::unordered_map<std::int32_t, double> now;
+    now.reserve(sand.size());
+    for (std::size_t i = 0; i < sand.size(); ++i)
+      now[sand.id[i]] =
+          sand.mass[i] *
+          (0.5 * sand.speed[i] * sand.speed[i] -
+           (gravity_[0] * sand.x[i] + gravity_[1] * sand.y[i] + gravity_[2] * sand.z[i]));
+    for (const auto& [id, energy] : last_energy_)
+      if (!now.contains(id)) left_energy_ += energy;
+    last_energy_ = std::move(now);
+    e += left_energy_;
+  }
   if (!started_) {
     started_ = true;
     energy0_ = e;

@@ -39,6 +39,7 @@ SandPoints sandPoints(const ParticleSet& set, const std::string& where) {
   const auto mass = set.f64(field::kMass);
   // The solver's mirror images of the sand (symmetry planes) are not sand of the scene.
   const bool mirrored = set.hasField(field::kMirrorOf);
+  const bool has_id = set.hasField(field::kId) && set.spec(field::kId).type == FieldType::Int32;
   SandPoints out;
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (kind[i] != kSand || (mirrored && set.i32(field::kMirrorOf)[i] >= 0)) continue;
@@ -53,6 +54,7 @@ SandPoints sandPoints(const ParticleSet& set, const std::string& where) {
       speed = std::sqrt(vx * vx + vy * vy + vz * vz);
     }
     out.speed.push_back(speed);
+    if (has_id) out.id.push_back(set.i32(field::kId)[i]);
   }
   return out;
 }

@@ -8,13 +8,16 @@
 //    rise only by the elastic energy the sand holds at the start, of order (rho g H)^2 / 2K per
 //    volume: 1/400 of m |g| H at the Mach number 0.1 the cases use (K = rho c^2, c = 10
 //    (2 g H)^(1/2)). A rise of E above the first frame's of more than kEnergyGainTolerance m |g|
-//    H, H the first frame's sand extent along g, is energy the time integration made.
+//    H, H the first frame's sand extent along g, is energy the time integration made. Sand
+//    that left the run (an open boundary, a guard that warns) keeps its share: the energy it
+//    had in the last frame that held it (by particle id).
 //  - Clumping: sand pairs closer than kClumpDistance dp. Sand compressed that far would be 8
 //    times denser than its lattice; the tensile instability (Swegle, Hicks & Attaway 1995) pulls
 //    particles into pairs and clumps instead.
 // Mirror images (field mirror_of) are left out, as every metric leaves them out.
 #include <array>
 #include <cstdint>
+#include <unordered_map>
 
 #include "scree/post/sand.h"
 
@@ -65,6 +68,10 @@ class PhysicsChecks {
   double dp_;
   bool started_ = false;
   double energy0_ = 0, scale_ = 0;  // E and m |g| H of the first frame, J
+  // Each particle's energy in the last frame (by id), and the sum over the sand that has
+  // left since, J.
+  std::unordered_map<std::int32_t, double> last_energy_;
+  double left_energy_ = 0;
   double last_gain_ = 0;
   std::int64_t last_pairs_ = 0;
   PhysicsCheckResult result_;

@@ -3,6 +3,7 @@
 // The sand particles of a frame, copied out of the particle set into plain arrays so every
 // metric (front, profile, heights) reads the same few numbers and ignores the walls.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -12,9 +13,10 @@ namespace scree::post {
 
 // Sand (kind 0) particles only; SI units.
 struct SandPoints {
-  std::vector<double> x, y, z;  // particle centres, m
-  std::vector<double> mass;     // kg
-  std::vector<double> speed;    // |velocity|, m/s (zero where the set has no velocity field)
+  std::vector<double> x, y, z;   // particle centres, m
+  std::vector<double> mass;      // kg
+  std::vector<double> speed;     // |velocity|, m/s (zero where the set has no velocity field)
+  std::vector<std::int32_t> id;  // the particles' ids (empty where the set has no id field)
   std::size_t size() const { return x.size(); }
   double totalMass() const;  // kg
 };
