@@ -32,8 +32,7 @@ namespace fs = std::filesystem;
 
 // The deposit's rest sample of a state, as sphpost takes it from a frame (post/rest.h; the
 // sand only, not the solver's mirror images: post::sandPoints).
-post::RestSample restSample(double time, const ParticleSet& particles) {
-  const post::SandPoints sand = post::sandPoints(particles);
+post::RestSample restSample(double time, const post::SandPoints& sand) {
   if (sand.size() == 0) return {time, 0.0};
   return {time, post::speedPercentile(sand.speed, sand.mass, post::kRestPercentile)};
 }
@@ -329,9 +328,11 @@ int run(const RunOptions& opt) {
                 "): the energy is measured from the checkpoint's state instead");
     }
   }
+  // The last frame's sand, for the physics checks and the rest sample.
+  post::SandPoints frame_sand;
   auto checkPhysics = [&] {
-    const post::PhysicsChecks::News news =
-        checks.addFrame(solver.time(), post::sandPoints(particles));
+    frame_sand = post::sandPoints(particles);
+    const post::PhysicsChecks::News news = checks.addFrame(solver.time(), frame_sand);
     char line[400];
     if (news.energy_gained) {
       std::snprintf(line, sizeof line,
@@ -391,16 +392,18 @@ int run(const RunOptions& opt) {
       for (const auto& info : frames.infos()) {
         try {
           rest_samples.push_back(restSample(
-              info.time, io::readFrame(frames.path(io::frameFileName(info.index))).particles));
+              info.time, post::sandPoints(
+                             io::readFrame(frames.path(io::frameFileName(info.index))).particles)));
         } catch (const Error& e) {
           if (unread++ == 0)
             log::warn(std::string("time.stop_at_rest: a frame could not be read (") + e.what() +
                       "): its rest sample is left out");
         }
       }
-      if (rest_samples.empty()) rest_samples.push_back(restSample(solver.time(), particles));
+      if (rest_samples.empty())
+        rest_samples.push_back(restSample(solver.time(), post::sandPoints(particles)));
     } else {
-      rest_samples.push_back(restSample(solver.time(), particles));
+      rest_samples.push_back(restSample(solver.time(), frame_sand));  // the first frame's
     }
   }
   const auto atRest = [&] {
@@ -429,7 +432,7 @@ int run(const RunOptions& opt) {
         writeFrame();
         while (next_output <= solver.time() + tol) next_output += params.output_interval;
         if (params.stop_at_rest) {
-          rest_samples.push_back(restSample(solver.time(), particles));
+          rest_samples.push_back(restSample(solver.time(), frame_sand));  // writeFrame's
           if (atRest()) loads.finish(solver.time(), solver.stepCount());  // the last row
         }
         writeCheckpoint();

@@ -19,8 +19,6 @@ namespace {
 // No particle moves by more than kStepTravel * support / 2 in one step (a time step bound in
 // stableTimeStep): the wall-crossing check relies on it (solver_guards.cpp).
 constexpr double kStepTravel = 0.025;
-// The lists' skin (run_parameters.h).
-constexpr double kListSkin = kNeighbourListSkin;
 
 }  // namespace
 
@@ -34,7 +32,7 @@ Solver::Solver(const RunParameters& params, ParticleSet& particles)
   if (!(params_.bulk_modulus > 0)) throw Error("solver: bulk modulus not resolved (K = 0)");
   h_ = params_.smoothingLength();
   support_ = params_.kernelSupportRadius();
-  cell_size_ = support_ * (1.0 + kListSkin);
+  cell_size_ = support_ * (1.0 + kNeighbourListSkin);
   sound_speed_ = params_.soundSpeed();
   shear_modulus_ = params_.shear_modulus;
   time_ = params_.start_time;
@@ -274,7 +272,7 @@ double Solver::applyReturnMap(double rho, Sym6& dev) const {
 
 void Solver::step() {
   const double t0 = wallSeconds();
-  if (!lists_current_ || 2.0 * drift_ + kStepTravel * support_ > kListSkin * support_) {
+  if (!lists_current_ || 2.0 * drift_ + kStepTravel * support_ > kNeighbourListSkin * support_) {
     if (outflow_pending_) removeOutside();
     sortParticles();
   }
