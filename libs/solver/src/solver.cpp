@@ -168,15 +168,17 @@ void Solver::sortParticles() {
   check_all_ = true;
   ++phases_.sorts;
   drift_ = 0;
-  // Half lists: each pair is listed once, by its owner (solver_passes.cpp evaluates it once
-  // for both). Sand owns its pairs with walls, and with sand of a higher index; walls list
-  // nothing. What a wall sums from other walls never changes (walls do not move): with summed
-  // density it is summed here, once per sort (sumWallDensities), and the passes add the sand's
-  // share; with integrated density a wall's continuity term comes from the sand's pairs.
+  // The images' particles, then who sleeps (solver_sleep.cpp: an image sleeps with its
+  // particle), before the lists that leave out pairs of two sleepers.
   if (!params_.symmetry_planes.empty()) findImageSources();
-  // Sleeping sand (solver_sleep.cpp): no pair of two sleepers is listed.
   updateSleep();
   const bool sleep = !sleeping_.empty();
+  // Half lists: each pair is listed once, by its owner (solver_passes.cpp evaluates it once
+  // for both). Sand owns its pairs with walls, and with sand of a higher index (not with a
+  // sand particle when both sleep); walls list nothing. What a wall sums from other walls
+  // never changes (walls do not move): with summed density it is summed here, once per sort
+  // (sumWallDensities), and the passes add the sand's share; with integrated density a wall's
+  // continuity term comes from the sand's pairs.
   neighbours_.build(
       grid_, particles_.f64(field::kPosition, 0).data(), particles_.f64(field::kPosition, 1).data(),
       particles_.f64(field::kPosition, 2).data(), cell_size_,
