@@ -249,6 +249,8 @@ void preflight(const scree::geometry::BuiltScene& scene, const scree::RunParamet
     std::printf(
         "  warning: K and G imply a negative Poisson ratio (K0 < 0: every loaded particle sits "
         "on the yield surface); stiffness.model mach or elastic keeps the material's\n");
+  for (const auto& line : scree::geometry::describeInitialStress(scene, p))
+    std::printf("  %s\n", line.c_str());
   const double bulk_wave = p.bulkWaveSpeed();
   std::printf(
       "  waves: P %.4g m/s (the time step's), bulk sqrt(K/rho0) %.4g m/s (the viscosity's); "

@@ -11,6 +11,7 @@ add_executable(geometry_tests
   particle_budget_test.cpp
   geo_parameters_test.cpp
   symmetry_test.cpp
+  initial_stress_test.cpp
 )
 target_link_libraries(geometry_tests PRIVATE scree::geometry scree::core scree::solver scree_warnings
                                              GTest::gmock GTest::gtest_main)

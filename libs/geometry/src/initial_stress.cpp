@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <unordered_map>
 
 namespace scree::geometry {
@@ -27,9 +28,6 @@ void applyInitialStress(BuiltScene& scene, const RunParameters& params) {
   const auto& g = params.gravity;
   const double gm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
   if (!(gm > 0)) return;  // no weight, no geostatic stress
-  const std::array<double, 3> up{-g[0] / gm, -g[1] / gm, -g[2] / gm};
-  std::array<double, 3> a{}, b{};
-  planeAxes(up, a, b);
   ParticleSet& set = scene.particles;
   const auto x = set.f64(field::kPosition, 0), y = set.f64(field::kPosition, 1),
              z = set.f64(field::kPosition, 2);
@@ -42,7 +40,17 @@ void applyInitialStress(BuiltScene& scene, const RunParameters& params) {
   for (const FillRange& fill : scene.fill_ranges) {
     if (fill.initial_stress != InitialStress::geostatic) continue;
     const double k0 = fill.k0 >= 0 ? fill.k0 : nu / (1 - nu);
-    // The fill's top in each column (a cell of the plane normal to g): depth is measured from
+    const std::array<double, 3> n =
+        fill.surface_normal.value_or(std::array<double, 3>{-g[0] / gm, -g[1] / gm, -g[2] / gm});
+    std::array<double, 3> a{}, b{};
+    planeAxes(n, a, b);
+    // Gravity across the top (g . n < 0) and along it (g_t: zero for a top normal to g).
+    const bool level = !fill.surface_normal;
+    const double gn = level ? -gm : g[0] * n[0] + g[1] * n[1] + g[2] * n[2];
+    const std::array<double, 3> gt =
+        level ? std::array<double, 3>{0, 0, 0}
+              : std::array<double, 3>{g[0] - gn * n[0], g[1] - gn * n[1], g[2] - gn * n[2]};
+    // The fill's top in each column (a cell of the plane normal to n): depth is measured from
     // the top particle's upper face, half a layer above its centre.
     auto key = [&](std::size_t i) {
       const double u = x[i] * a[0] + y[i] * a[1] + z[i] * a[2];
@@ -53,26 +61,88 @@ void applyInitialStress(BuiltScene& scene, const RunParameters& params) {
              static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / cell)) +
                                         (1LL << 31));
     };
-    auto height = [&](std::size_t i) { return x[i] * up[0] + y[i] * up[1] + z[i] * up[2]; };
+    auto height = [&](std::size_t i) { return x[i] * n[0] + y[i] * n[1] + z[i] * n[2]; };
     std::unordered_map<std::uint64_t, double> top;
     for (std::size_t i = fill.first; i < fill.first + fill.count; ++i) {
       auto [it, fresh] = top.try_emplace(key(i), height(i));
       if (!fresh) it->second = std::max(it->second, height(i));
     }
+    const int row[6] = {0, 1, 2, 0, 1, 2}, col[6] = {0, 1, 2, 1, 2, 0};  // xx yy zz xy yz zx
     for (std::size_t i = fill.first; i < fill.first + fill.count; ++i) {
       const double depth = top[key(i)] - height(i) + 0.5 * fill.layer_spacing;
-      const double sv = -rho0 * gm * depth;  // compressive negative
-      // sigma = sv (K0 I + (1 - K0) up up); P = -tr(sigma)/3; S = sigma + P I.
-      const double P = -sv * (1 + 2 * k0) / 3;
-      const double uu[6] = {up[0] * up[0], up[1] * up[1], up[2] * up[2],
-                            up[0] * up[1], up[1] * up[2], up[2] * up[0]};
+      // The infinite layer at rest (e.g. Craig's Soil Mechanics, infinite slopes): the plane
+      // normal to n at depth d carries the weight above it, sigma n = rho0 d g; stresses
+      // along the layer are K0 sigma_nn. sigma = sigma_nn (K0 I + (1 - K0) n n) + t n + n t,
+      // with t = rho0 d g_t; for a top normal to g, sigma_nn = -rho0 |g| d (the level case).
+      const double snn = rho0 * depth * gn;
+      const double P = -snn * (1 + 2 * k0) / 3;  // -tr(sigma)/3: the shear part has no trace
       for (int c = 0; c < 6; ++c) {
-        const double sigma = sv * ((c < 3 ? k0 : 0.0) + (1 - k0) * uu[c]);
+        const int r = row[c], q = col[c];
+        double sigma = snn * ((c < 3 ? k0 : 0.0) + (1 - k0) * n[r] * n[q]);
+        if (!level) sigma += rho0 * depth * (gt[r] * n[q] + n[r] * gt[q]);
         s[c][i] = sigma + (c < 3 ? P : 0.0);
       }
       rho[i] = rho0 * (1 + P / K);
     }
   }
+}
+
+std::optional<K0Range> admissibleK0(double phi, double tan_theta) {
+  // The Mohr circle of sigma_nn = -1, shear tan theta and K0 along the layer has centre
+  // (1 + K0)/2 and radius sqrt(((1 - K0)/2)^2 + tan^2 theta); the third principal stress,
+  // K0, lies on it. Inside the cone while radius <= sin(phi) centre: a quadratic in K0,
+  // (1 - S) K0^2 - 2 (1 + S) K0 + 1 - S + 4 tan^2 theta <= 0 with S = sin^2 phi, whose roots
+  // are Rankine's active and passive ratios on a level top.
+  const double S = std::sin(phi) * std::sin(phi), t2 = tan_theta * tan_theta;
+  const double disc = 4 * S - 4 * t2 * (1 - S);  // >= 0 while tan theta <= tan phi
+  if (!(disc >= 0) || !(S < 1)) return std::nullopt;
+  return K0Range{((1 + S) - std::sqrt(disc)) / (1 - S), ((1 + S) + std::sqrt(disc)) / (1 - S)};
+}
+
+double mobilisedFrictionAngle(double k0, double tan_theta) {
+  const double centre = 0.5 * (1 + k0);
+  const double radius = std::sqrt(0.25 * (1 - k0) * (1 - k0) + tan_theta * tan_theta);
+  return std::asin(std::min(1.0, radius / centre));
+}
+
+std::vector<std::string> describeInitialStress(const BuiltScene& scene,
+                                               const RunParameters& params) {
+  std::vector<std::string> lines;
+  const auto& g = params.gravity;
+  const double gm = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  if (!(gm > 0)) return lines;
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  const double phi = params.material.friction_angle, nu = params.material.poisson_ratio;
+  for (const FillRange& fill : scene.fill_ranges) {
+    if (fill.initial_stress != InitialStress::geostatic) continue;
+    const double k0 = fill.k0 >= 0 ? fill.k0 : nu / (1 - nu);
+    double tan_theta = 0;
+    if (fill.surface_normal) {
+      const auto& n = *fill.surface_normal;
+      const double gn = -(g[0] * n[0] + g[1] * n[1] + g[2] * n[2]) / gm;  // cos theta
+      tan_theta = std::sqrt(std::max(0.0, 1 - gn * gn)) / gn;
+    }
+    char text[400];
+    const double mobilised = mobilisedFrictionAngle(k0, tan_theta);
+    const auto range = admissibleK0(phi, tan_theta);
+    std::snprintf(text, sizeof text,
+                  "%s: geostatic start, top inclined %.3g deg to the plane normal to g, K0 %.3g "
+                  "(%s): it mobilises %.3g deg of phi %.3g deg",
+                  fill.name.c_str(), std::atan(tan_theta) * kDeg, k0,
+                  fill.k0 >= 0 ? "k0" : "nu/(1 - nu)", mobilised * kDeg, phi * kDeg);
+    std::string line = text;
+    if (!range) {
+      line += "; warning: the top is steeper than phi, no K0 holds it (it will slide)";
+    } else if (k0 < range->lo || k0 > range->hi) {
+      std::snprintf(text, sizeof text,
+                    "; warning: beyond the Mohr-Coulomb surface, so it yields at once and "
+                    "falls out of equilibrium; a k0 from %.3g to %.3g starts inside it",
+                    range->lo, range->hi);
+      line += text;
+    }
+    lines.push_back(line);
+  }
+  return lines;
 }
 
 }  // namespace scree::geometry

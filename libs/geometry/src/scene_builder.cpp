@@ -89,6 +89,22 @@ bool onLattice(const LatticePoint& p, double dp) {
   return true;
 }
 
+// fills[].surface_normal: the unit normal of the fill's free top (a layer parallel to a slope
+// takes the slope's), or none for the plane normal to gravity.
+std::optional<std::array<double, 3>> surfaceNormal(const ConfigNode& f, const Vec3& g) {
+  if (!f.has("surface_normal")) return std::nullopt;
+  Vec3 n = f.vector3("surface_normal", dim::kNone);
+  const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(norm > 0))
+    f.fail("surface_normal", "is the zero vector; give the normal of the fill's top");
+  for (double& c : n) c /= norm;
+  if (!(n[0] * g[0] + n[1] * g[1] + n[2] * g[2] < 0))
+    f.fail("surface_normal",
+           "must point against gravity (g . n < 0): it is the outward normal of the fill's top, "
+           "on which the sand rests");
+  return n;
+}
+
 // The lowest point of a primitive fill's volume along `up` (box corners; a vertical cylinder's
 // lowest rim point).
 double lowestHeight(const ConfigNode& f, const Vec3& up) {
@@ -391,10 +407,11 @@ BuiltScene buildScene(const ConfigNode& root, RunParameters& params) {
                                      : rho0 * fill.lattice.volumePerSite();
     scene.fill_ranges.push_back({fill.name, scene.particles.size(), fill.points.size(),
                                  fill.node.choice("initial_stress", InitialStress::geostatic),
-                                 fill.node.number("k0", -1.0, Bounds::closed(-1.0, 1.0)),
+                                 fill.node.number("k0", -1.0, Bounds{-1.0}),
+                                 surfaceNormal(fill.node, params.gravity),
                                  fill.lattice.layerSpacing()});
     if (scene.fill_ranges.back().k0 < 0 && fill.node.has("k0"))
-      fill.node.fail("k0", "must be from 0 to 1 (sigma_h / sigma_v); leave it out for nu/(1 - nu)");
+      fill.node.fail("k0", "must be 0 or more (sigma_h / sigma_v); leave it out for nu/(1 - nu)");
     appendParticles(scene.particles, fill.points, kSand, -1, m, rho0);
     scene.parts.push_back({fill.name, "fill", fill.points.size(), m * n, fill.details, {}});
     scene.parts.back().thinnest = fill.thinnest_whole

@@ -4,6 +4,7 @@
 // lattice: sand inside each fill, staggered layers of boundary particles on the solid side
 // of each wall, with the outward normal and the wall's id.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,12 +63,14 @@ struct WallGap {
 };
 
 // The particles of one fill in the scene (fills come first, in case order) and the stress it
-// starts with (fills[].initial_stress, fills[].k0: negative for nu/(1 - nu) of the material).
+// starts with (fills[].initial_stress, fills[].k0: negative for nu/(1 - nu) of the material;
+// fills[].surface_normal: the unit normal of its free top, empty for against gravity).
 struct FillRange {
   std::string name;
   std::size_t first = 0, count = 0;
   InitialStress initial_stress = InitialStress::geostatic;
   double k0 = -1;
+  std::optional<std::array<double, 3>> surface_normal;
   double layer_spacing = 0;  // m
 };
 
