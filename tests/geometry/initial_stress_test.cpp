@@ -32,8 +32,8 @@ std::array<double, 6> stressOf(const BuiltScene& scene, const RunParameters& p, 
 
 class InitialStressTest : public ScratchTest {
  protected:
-  // A 0.2 x 0.2 x 0.1 m box of sand (dp 0.02 m, rho0 2000 kg/m^3) under `gravity`, with
-  // these extra keys on the fill; the stress applied.
+  // A 0.2 x 0.2 x 0.1 m box of sand (dp 0.02 m, rho0 2000 kg/m^3) on a floor under `gravity`,
+  // with these extra keys on the fill; the stress applied.
   BuiltScene build(const std::string& gravity, const std::string& fill_keys,
                    RunParameters& params) {
     const std::string text =
@@ -41,7 +41,9 @@ class InitialStressTest : public ScratchTest {
         "stiffness: {model: elastic}\ntime: {end: 0.01, output_interval: 0.01}\n"
         "gravity: " +
         gravity + "\nfills:\n  - {name: layer, shape: box, min: -0.1 -0.1 0 m, max: 0.1 0.1 0.1 m" +
-        fill_keys + "}\n";
+        fill_keys +
+        "}\nwalls:\n  - {name: floor, shape: floor, level: 0 m, center: 0 0 0 m, radius: "
+        "0.3 m}\n";
     const auto file = CaseFile::fromString(text, path("case.yaml"));
     params = parseRunParameters(file.root());
     BuiltScene scene = buildScene(file.root(), params);
@@ -56,7 +58,9 @@ TEST_F(InitialStressTest, ALevelFillCarriesItsWeightWithK0AlongIt) {
   RunParameters p;
   const BuiltScene scene = build("0 0 -10 m/s^2", ", k0: 0.5", p);
   const auto z = scene.particles.f64(field::kPosition, 2);
+  const auto kind = scene.particles.i32(field::kKind);
   for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+    if (kind[i] != kSand) continue;
     const double depth = 0.1 - z[i];  // the top particle's upper face is at z = 0.1 m
     const auto s = stressOf(scene, p, i);
     EXPECT_NEAR(s[2], -2000 * 10 * depth, 1e-9 * 2000) << i;
@@ -78,7 +82,9 @@ TEST_F(InitialStressTest, ALayerOnASlopeStartsInTheInfiniteSlopesEquilibrium) {
   const BuiltScene scene = build(std::to_string(gx) + " 0 " + std::to_string(gz) + " m/s^2",
                                  ", k0: 1, surface_normal: 0 0 1", p);
   const auto z = scene.particles.f64(field::kPosition, 2);
+  const auto kind = scene.particles.i32(field::kKind);
   for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+    if (kind[i] != kSand) continue;
     const double depth = 0.1 - z[i];
     const auto s = stressOf(scene, p, i);
     EXPECT_NEAR(s[2], 2000 * p.gravity[2] * depth, 1e-9 * 2000) << i;  // g as read (to_string)
@@ -88,6 +94,37 @@ TEST_F(InitialStressTest, ALayerOnASlopeStartsInTheInfiniteSlopesEquilibrium) {
     EXPECT_NEAR(s[3], 0, 1e-9) << i;
     EXPECT_NEAR(s[4], 0, 1e-9) << i;
   }
+}
+
+// The floor's particles under the fill start with the pressure that carries it: the normal
+// stress of the layer's field continued to their depth, rho0 |g_n| d (a dynamic boundary's
+// pressure comes from its density, so left at rho0 it would not hold the fill up at first);
+// the floor beyond the fill stays at rho0.
+TEST_F(InitialStressTest, TheFloorUnderAFillStartsCarryingIt) {
+  RunParameters p;
+  const double th = 20 * kPi / 180;
+  const BuiltScene scene = build(
+      std::to_string(10 * std::sin(th)) + " 0 " + std::to_string(-10 * std::cos(th)) + " m/s^2",
+      ", surface_normal: 0 0 1", p);
+  const auto x = scene.particles.f64(field::kPosition, 0),
+             y = scene.particles.f64(field::kPosition, 1),
+             z = scene.particles.f64(field::kPosition, 2);
+  const auto rho = scene.particles.f64(field::kDensity);
+  const auto kind = scene.particles.i32(field::kKind);
+  int under = 0, beyond = 0;
+  for (std::size_t i = 0; i < scene.particles.size(); ++i) {
+    if (kind[i] != kWall) continue;
+    const double P = (rho[i] / 2000 - 1) * p.bulk_modulus;
+    if (std::abs(x[i]) < 0.1 && std::abs(y[i]) < 0.1) {
+      EXPECT_NEAR(P, -2000 * p.gravity[2] * (0.1 - z[i]), 1e-6 * 2000) << i;
+      ++under;
+    } else if (std::abs(x[i]) > 0.16 || std::abs(y[i]) > 0.16) {
+      EXPECT_EQ(rho[i], 2000) << i;
+      ++beyond;
+    }
+  }
+  EXPECT_GT(under, 100);
+  EXPECT_GT(beyond, 100);
 }
 
 // Rankine (e.g. Craig's Soil Mechanics, lateral earth pressure): on a level top a

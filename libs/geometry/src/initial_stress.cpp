@@ -32,6 +32,9 @@ void applyInitialStress(BuiltScene& scene, const RunParameters& params) {
   const auto x = set.f64(field::kPosition, 0), y = set.f64(field::kPosition, 1),
              z = set.f64(field::kPosition, 2);
   auto rho = set.f64(field::kDensity);
+  const auto kind = set.i32(field::kKind);
+  const auto nxw = set.f64(field::kNormal, 0), nyw = set.f64(field::kNormal, 1),
+             nzw = set.f64(field::kNormal, 2);
   double* s[6];
   for (int c = 0; c < 6; ++c) s[c] = set.f64(field::kDeviatoricStress, c).data();
   const double rho0 = params.material.density, K = params.bulk_modulus;
@@ -62,27 +65,55 @@ void applyInitialStress(BuiltScene& scene, const RunParameters& params) {
                                         (1LL << 31));
     };
     auto height = [&](std::size_t i) { return x[i] * n[0] + y[i] * n[1] + z[i] * n[2]; };
-    std::unordered_map<std::uint64_t, double> top;
+    std::unordered_map<std::uint64_t, std::pair<double, double>> column;  // bottom, top
     for (std::size_t i = fill.first; i < fill.first + fill.count; ++i) {
-      auto [it, fresh] = top.try_emplace(key(i), height(i));
-      if (!fresh) it->second = std::max(it->second, height(i));
+      auto [it, fresh] = column.try_emplace(key(i), height(i), height(i));
+      if (!fresh)
+        it->second = {std::min(it->second.first, height(i)),
+                      std::max(it->second.second, height(i))};
     }
-    const int row[6] = {0, 1, 2, 0, 1, 2}, col[6] = {0, 1, 2, 1, 2, 0};  // xx yy zz xy yz zx
-    for (std::size_t i = fill.first; i < fill.first + fill.count; ++i) {
-      const double depth = top[key(i)] - height(i) + 0.5 * fill.layer_spacing;
+    // sigma at depth d (xx yy zz xy yz zx).
+    const int row[6] = {0, 1, 2, 0, 1, 2}, col[6] = {0, 1, 2, 1, 2, 0};
+    auto stressAt = [&](double depth, double out[6]) {
       // The infinite layer at rest (e.g. Craig's Soil Mechanics, infinite slopes): the plane
       // normal to n at depth d carries the weight above it, sigma n = rho0 d g; stresses
       // along the layer are K0 sigma_nn. sigma = sigma_nn (K0 I + (1 - K0) n n) + t n + n t,
       // with t = rho0 d g_t; for a top normal to g, sigma_nn = -rho0 |g| d (the level case).
       const double snn = rho0 * depth * gn;
-      const double P = -snn * (1 + 2 * k0) / 3;  // -tr(sigma)/3: the shear part has no trace
       for (int c = 0; c < 6; ++c) {
         const int r = row[c], q = col[c];
-        double sigma = snn * ((c < 3 ? k0 : 0.0) + (1 - k0) * n[r] * n[q]);
-        if (!level) sigma += rho0 * depth * (gt[r] * n[q] + n[r] * gt[q]);
-        s[c][i] = sigma + (c < 3 ? P : 0.0);
+        out[c] = snn * ((c < 3 ? k0 : 0.0) + (1 - k0) * n[r] * n[q]);
+        if (!level) out[c] += rho0 * depth * (gt[r] * n[q] + n[r] * gt[q]);
       }
+      return snn;
+    };
+    for (std::size_t i = fill.first; i < fill.first + fill.count; ++i) {
+      const double depth = column[key(i)].second - height(i) + 0.5 * fill.layer_spacing;
+      double sigma[6];
+      const double snn = stressAt(depth, sigma);
+      const double P = -snn * (1 + 2 * k0) / 3;  // -tr(sigma)/3: the shear part has no trace
+      for (int c = 0; c < 6; ++c) s[c][i] = sigma[c] + (c < 3 ? P : 0.0);
       rho[i] = rho0 * (1 + P / K);
+    }
+    // The walls under the fill carry its weight from the start: a wall particle holds only a
+    // pressure, set to the normal stress the layer's field puts on the wall's face there,
+    // -n_w . sigma . n_w (n_w its stored normal). Left at rho0 they would start unloaded and
+    // the fill would fall onto them and ring (the dynamic boundary's pressure comes from its
+    // density; DualSPHysics starts its boundary particles hydrostatic for the same reason).
+    const double reach = params.kernelSupportRadius() + 3 * cell;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      if (kind[i] != kWall) continue;
+      const auto it = column.find(key(i));
+      if (it == column.end()) continue;
+      const double below = it->second.first - height(i);
+      if (!(below > 0) || below > reach) continue;
+      double sigma[6];
+      stressAt(it->second.second - height(i) + 0.5 * fill.layer_spacing, sigma);
+      const double m[3] = {nxw[i], nyw[i], nzw[i]};
+      const double sn =
+          m[0] * m[0] * sigma[0] + m[1] * m[1] * sigma[1] + m[2] * m[2] * sigma[2] +
+          2 * (m[0] * m[1] * sigma[3] + m[1] * m[2] * sigma[4] + m[2] * m[0] * sigma[5]);
+      rho[i] = rho0 * (1 + std::max(-sn, 0.0) / K);
     }
   }
 }
