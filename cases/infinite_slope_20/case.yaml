@@ -50,6 +50,19 @@ fills:
     shape: box
     min: -0.25 -0.10 0 m
     max: 0.25 0.10 0.06 m
+    surface_normal: 0 0 1  # the slope's normal: the layer starts in the infinite slope's
+                           # equilibrium, sigma n = rho0 d g (README "fills")
+    k0: 1                  # along the layer over normal: inside the yield surface, which at
+                           # 20 deg and phi 30 deg admits 0.632 to 2.70 (sphprep prints it);
+                           # the elastic default nu/(1 - nu) = 0.43 lies beyond. Chosen for
+                           # that, before running; 0.43 gave the same upslope mass (README)
+
+# The slope is infinite across too: its two sides (y = -0.1 and 0.1 m) are mirrors, so the
+# 20 cm layer is a plane-strain slab of itself. With free sides the 6 cm side faces collapse
+# and draw the whole 20 cm strip out sideways into its active state (README, "What it gives").
+symmetry:
+  - {keep: +y, at: -0.10 m}
+  - {keep: -y, at: 0.10 m}
 
 walls:
   - name: floor

@@ -39,7 +39,7 @@ scree_case_test(stake_rows_case2 coarse LABEL validation TIMEOUT 3600 KNOWN_FAIL
 # CI): `ctest --test-dir build -L validation`.
 scree_case_test(column_collapse_a0.9 seed_resolution LABEL validation TIMEOUT 7200)
 scree_case_test(column_collapse_a2.75 coarse LABEL validation TIMEOUT 3600 KNOWN_FAILURES)
-scree_case_test(infinite_slope_20 coarse LABEL validation TIMEOUT 1800 KNOWN_FAILURES)
+scree_case_test(infinite_slope_20 coarse LABEL validation TIMEOUT 1800)
 
 # Every case README's "How to run" block runs as written (issue 14): readme_commands.sh runs
 # the commands after the README's `<!-- readme-test: ... -->` marker at the coarse dp and short
