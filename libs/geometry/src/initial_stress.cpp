@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <unordered_map>
 
 namespace scree::geometry {
@@ -55,22 +56,34 @@ void applyInitialStress(BuiltScene& scene, const RunParameters& params) {
               : std::array<double, 3>{g[0] - gn * n[0], g[1] - gn * n[1], g[2] - gn * n[2]};
     // The fill's top in each column (a cell of the plane normal to n): depth is measured from
     // the top particle's upper face, half a layer above its centre.
-    auto key = [&](std::size_t i) {
-      const double u = x[i] * a[0] + y[i] * a[1] + z[i] * a[2];
-      const double v = x[i] * b[0] + y[i] * b[1] + z[i] * b[2];
-      return (static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(u / cell)) +
-                                         (1LL << 31))
-              << 32) ^
-             static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / cell)) +
-                                        (1LL << 31));
+    auto planeAt = [&](const std::array<double, 3>& q) {
+      return std::array<double, 2>{q[0] * a[0] + q[1] * a[1] + q[2] * a[2],
+                                   q[0] * b[0] + q[1] * b[1] + q[2] * b[2]};
     };
-    auto height = [&](std::size_t i) { return x[i] * n[0] + y[i] * n[1] + z[i] * n[2]; };
-    std::unordered_map<std::uint64_t, std::pair<double, double>> column;  // bottom, top
+    auto cellKey = [](std::int64_t iu, std::int64_t iv) {
+      return (static_cast<std::uint64_t>(iu + (1LL << 31)) << 32) ^
+             static_cast<std::uint64_t>(iv + (1LL << 31));
+    };
+    auto cellOf = [&](double w) { return static_cast<std::int64_t>(std::floor(w / cell)); };
+    auto heightAt = [&](const std::array<double, 3>& q) {
+      return q[0] * n[0] + q[1] * n[1] + q[2] * n[2];
+    };
+    auto at = [&](std::size_t i) { return std::array<double, 3>{x[i], y[i], z[i]}; };
+    auto key = [&](std::size_t i) {
+      const auto w = planeAt(at(i));
+      return cellKey(cellOf(w[0]), cellOf(w[1]));
+    };
+    auto height = [&](std::size_t i) { return heightAt(at(i)); };
+    struct Column {
+      double bottom, top, u, v;  // heights along n; the first particle's place in the plane
+    };
+    std::unordered_map<std::uint64_t, Column> column;
     for (std::size_t i = fill.first; i < fill.first + fill.count; ++i) {
-      auto [it, fresh] = column.try_emplace(key(i), height(i), height(i));
+      const auto w = planeAt(at(i));
+      auto [it, fresh] = column.try_emplace(key(i), Column{height(i), height(i), w[0], w[1]});
       if (!fresh)
-        it->second = {std::min(it->second.first, height(i)),
-                      std::max(it->second.second, height(i))};
+        it->second.bottom = std::min(it->second.bottom, height(i)),
+        it->second.top = std::max(it->second.top, height(i));
     }
     // sigma at depth d (xx yy zz xy yz zx).
     const int row[6] = {0, 1, 2, 0, 1, 2}, col[6] = {0, 1, 2, 1, 2, 0};
@@ -88,7 +101,7 @@ void applyInitialStress(BuiltScene& scene, const RunParameters& params) {
       return snn;
     };
     for (std::size_t i = fill.first; i < fill.first + fill.count; ++i) {
-      const double depth = column[key(i)].second - height(i) + 0.5 * fill.layer_spacing;
+      const double depth = column[key(i)].top - height(i) + 0.5 * fill.layer_spacing;
       double sigma[6];
       const double snn = stressAt(depth, sigma);
       const double P = -snn * (1 + 2 * k0) / 3;  // -tr(sigma)/3: the shear part has no trace
@@ -100,15 +113,39 @@ void applyInitialStress(BuiltScene& scene, const RunParameters& params) {
     // -n_w . sigma . n_w (n_w its stored normal). Left at rho0 they would start unloaded and
     // the fill would fall onto them and ring (the dynamic boundary's pressure comes from its
     // density; DualSPHysics starts its boundary particles hydrostatic for the same reason).
+    // Walls beside the fill (a hopper's) start at rho0: not yet loaded.
     const double reach = params.kernelSupportRadius() + 3 * cell;
     for (std::size_t i = 0; i < set.size(); ++i) {
       if (kind[i] != kWall) continue;
-      const auto it = column.find(key(i));
-      if (it == column.end()) continue;
-      const double below = it->second.first - height(i);
+      // A wall kept behind a symmetry plane lies under the mirror image of the sand: it is
+      // looked up where its own image across the plane is, on the simulated side.
+      std::array<double, 3> q = at(i);
+      for (const SymmetryPlane& plane : params.symmetry_planes)
+        if ((q[plane.axis] - plane.position) * plane.side < 0 && std::abs(n[plane.axis]) < 1e-9)
+          q[plane.axis] = 2 * plane.position - q[plane.axis];
+      // The nearest columns in the plane (the 3 x 3 cells around; ties averaged, so that a
+      // wall particle midway between columns, as on a symmetry plane, sees both alike).
+      const auto w = planeAt(q);
+      const std::int64_t cu = cellOf(w[0]), cv = cellOf(w[1]);
+      double nearest = std::numeric_limits<double>::infinity(), bottom = 0, top = 0;
+      int ties = 0;
+      for (std::int64_t du = -1; du <= 1; ++du)
+        for (std::int64_t dv = -1; dv <= 1; ++dv) {
+          const auto it = column.find(cellKey(cu + du, cv + dv));
+          if (it == column.end()) continue;
+          const Column& c = it->second;
+          const double d2 = (c.u - w[0]) * (c.u - w[0]) + (c.v - w[1]) * (c.v - w[1]);
+          if (d2 < nearest - 1e-12 * cell * cell) nearest = d2, bottom = top = 0, ties = 0;
+          if (d2 <= nearest + 1e-12 * cell * cell) bottom += c.bottom, top += c.top, ++ties;
+        }
+      // Under a column a wall particle is 0 or 0.71 cells from it (lattices in step or offset
+      // by half a spacing); one a cell or more away is beside the fill.
+      if (ties == 0 || nearest > 0.75 * cell * cell) continue;
+      bottom /= ties, top /= ties;
+      const double below = bottom - heightAt(q);
       if (!(below > 0) || below > reach) continue;
       double sigma[6];
-      stressAt(it->second.second - height(i) + 0.5 * fill.layer_spacing, sigma);
+      stressAt(top - heightAt(q) + 0.5 * fill.layer_spacing, sigma);
       const double m[3] = {nxw[i], nyw[i], nzw[i]};
       const double sn =
           m[0] * m[0] * sigma[0] + m[1] * m[1] * sigma[1] + m[2] * m[2] * sigma[2] +
