@@ -24,7 +24,8 @@ runs:
           whose collapse is local. A line of 20 particles across the slab is 0.83 %
         measured: >
           6.188 kg (-0.83 %: one line of particles crossed x = -0.05 m by 0.5 s, none after;
-          2026-12-25 with this case, 199 s on one thread beside another job). With the
+          2026-12-25 with this case on e0dd2d6, 199 s on one thread beside another job, and
+          again on aef0d28, whose walls behind the mirrors start loaded). With the
           strip's sides free (before the mirrors) 5.476 kg, -12.2 %: the side faces
           collapsed and drew the whole strip into its active state (README)
       - quantity: at_rest
