@@ -17,18 +17,17 @@ runs:
         tolerance: 0.10
         source: Lube et al. 2004, (R_inf - R_i)/R_i = 1.6 a^(1/2) for a > 1.7
         basis: as the a = 0.9 case at this dp (R_i is ten particles)
-        measured: +5.9 % (2026-12-25, e0dd2d6, quarter); +8.1 % before fa1044f
+        measured: +6.0 % (2026-12-25, aef0d28, quarter); +8.1 % (2026-12-24)
       - quantity: deposit_height_relative_error
         value: 0
         tolerance: 0.15
         source: Lube et al. 2004, H_inf/R_i = 0.88 a^(1/6) (a > 0.74), quoted from secondary sources
         basis: as the a = 0.9 case at this dp
-        known_failure: >
-          -18.7 % (2026-12-25 on e0dd2d6, as a quarter, which is exact; docs/accuracy.md, "The
-          a = 2.75 column at dp 10, 7 and 5 mm": -19.4 % at 7 and 5 mm). It was -14.1 % until
-          the floor under a geostatic fill started loaded (fa1044f): before, the column's
-          bottom layer started unsupported and fell into the floor at t = 0. +19.4 % on
-          c64642f, before the geometric wall normal (the deposit too tall)
+        measured: >
+          -13.9 % (2026-12-25 on aef0d28, as a quarter, which is exact; docs/accuracy.md, "The
+          a = 2.75 column at dp 10, 7 and 5 mm"); -14.1 % (2026-12-24, this run, label
+          validation); +19.4 % on c64642f before the geometric wall normal, when it was a
+          known failure (the deposit too tall)
       - quantity: at_rest
         equals: true
         source: Lube et al. 2004, the deposits come to rest
