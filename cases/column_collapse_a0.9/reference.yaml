@@ -12,7 +12,7 @@ runs:
   coarse:
     about: >
       dp 10 mm (2,844 sand particles), the case as committed (time.end 1.0 s; with
-      time.stop_at_rest it ends at 0.80 s, at rest from 0.680 s); the CI case test (label
+      time.stop_at_rest it ends at 0.90 s, at rest from 0.780 s); the CI case test (label
       case), 37 s of sphrun on an idle machine.
     scene: column_collapse
     set: [dp=0.01]
@@ -44,8 +44,8 @@ runs:
           the rest criterion above; time.stop_at_rest ends the run where it holds, and
           time.end 1.0 s leaves room for it (a run not at rest by then fails this check)
         measured: >
-          at rest from 0.680 s, the run ended at 0.80 s (scripts/demo from a fresh clone at
-          5e583db); to 1.0 s without the stop the runout is 8e-7 and the height 7.3e-4 of
+          at rest from 0.780 s, the run ended at 0.90 s (scripts/demo from a fresh clone at
+          bbbaaba, the floor starting loaded; 0.680 s and 0.80 s at 5e583db); to 1.0 s without the stop the runout is 8e-7 and the height 7.3e-4 of
           themselves away (docs/speed.md, "A deposit at rest"); with the case's earlier end of
           0.6 s it was not at rest (5.4 mm/s at 0.56 s)
       - quantity: stop_time_relative_error
@@ -56,7 +56,8 @@ runs:
           The prefactor is given to one figure ("about 3": 2.5 to 3.5, +-17 %), and the stop
           is read off frames 0.02 s apart (7 % of the law's 0.287 s).
         known_failure: >
-          0.680 s against 0.287 s, +137 %, with the geometric wall normal (0.780 s, +172 %,
+          0.780 s against 0.287 s, +172 %, since the floor starts loaded (bbbaaba's
+          scripts/demo; 0.680 s, +137 %, with the geometric wall normal alone; 0.780 s, +172 %,
           before it, docs/speed.md; 0.400 s, +39 %, on c64642f); at
           dp 5 mm 0.420 s (+46 %): a slow tail of small motion after the front stops (by the
           front, 0.28 s, -2.5 %).
