@@ -94,7 +94,10 @@ runs:
         tolerance: 5
         source: this build's own figure, regression only
         measured: >
-          42.77 % at 4.0 s, main 6bdf13f (the Coulomb wall's geometric normal): sphprep
+          43.21 % at 4.0 s on bbbaaba (the floor under the box starting loaded; 43.21 % at
+          3.0 s too: the deposit holds), `ctest --test-dir build -R
+          validation.stake_rows_case2.coarse`; 42.77 % at 4.0 s, main 6bdf13f (the Coulomb
+          wall's geometric normal): sphprep
           cases/stake_rows_case2/case.yaml -o D; sphrun D/scene.h5 -o D/f --threads 1;
           sphpost D/f -o D/r (32.30 % on b2f01c9 with the stored normals; 46.1 % on c64642f
           under no_slip walls, still draining)
@@ -103,13 +106,13 @@ runs:
         value: 0.654
         tolerance: 0.1
         source: this build's own figure, regression only
-        measured: 0.6545 kg at 4.0 s, the run of efficiency_percent (0.5822 on b2f01c9)
+        measured: 0.6441 kg at 4.0 s on bbbaaba; 0.6545 kg, the 6bdf13f run of efficiency_percent (0.5822 on b2f01c9)
         basis: the efficiency's 5 points of the 2.04 kg
       - quantity: area2_mass_kg
         value: 0.218
         tolerance: 0.1
         source: this build's own figure, regression only
-        measured: 0.2182 kg at 4.0 s, the run of efficiency_percent (0.0766 on b2f01c9)
+        measured: 0.2373 kg at 4.0 s on bbbaaba; 0.2182 kg, the 6bdf13f run of efficiency_percent (0.0766 on b2f01c9)
         basis: the efficiency's 5 points of the 2.04 kg
       - quantity: sand_mass_removed_kg
         equals: 0
