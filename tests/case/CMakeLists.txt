@@ -33,6 +33,8 @@ endfunction()
 scree_case_test(column_collapse_a0.9 coarse LABEL case TIMEOUT 1200 KNOWN_FAILURES)
 scree_case_test(stake_rows_case2 ci LABEL case TIMEOUT 600 KNOWN_FAILURES)
 scree_case_test(bar_collapse_bui2008 ci LABEL case TIMEOUT 900)
+scree_case_test(sand_bank holds_28 LABEL case TIMEOUT 600)
+scree_case_test(sand_bank fails_34 LABEL case TIMEOUT 600)
 scree_case_test(stake_rows_case2 coarse LABEL validation TIMEOUT 3600 KNOWN_FAILURES)
 
 # Long validations (label validation: tens of minutes on 2 cores; not part of scripts/test or
