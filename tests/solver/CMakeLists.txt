@@ -6,6 +6,7 @@ add_executable(solver_tests
   gradient_correction_test.cpp
   guards_test.cpp
   kernels_test.cpp
+  list_skin_test.cpp
   materials_test.cpp
   memory_account_test.cpp
   mirror_test.cpp

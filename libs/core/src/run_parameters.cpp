@@ -84,6 +84,7 @@ RunParameters parseRunParameters(const ConfigNode& root) {
   p.integrator = t.choice("integrator", p.integrator);
   p.cfl = t.number("cfl", p.cfl, Bounds{0.0, 1.0, true});
   p.force_cfl = t.number("force_cfl", p.force_cfl, Bounds{0.0, 1.0, true});
+  p.list_skin = t.number("list_skin", p.list_skin, Bounds::closed(0.05, 1.0));
   p.start_time = t.quantity("start", dim::kTime, 0.0, Bounds::nonNegative());
   p.end_time = t.quantity("end", dim::kTime, Bounds::positive());
   if (!(p.end_time > p.start_time)) {
@@ -220,6 +221,7 @@ std::string toJson(const RunParameters& p) {
       {"integrator", nameOf(p.integrator)},
       {"cfl", p.cfl},
       {"force_cfl", p.force_cfl},
+      {"list_skin", p.list_skin},
       {"start_time", p.start_time},
       {"end_time", p.end_time},
       {"output_interval", p.output_interval},
@@ -300,6 +302,7 @@ RunParameters runParametersFromJson(const std::string& text, const std::string& 
     p.artificial_stress_epsilon = j.value("artificial_stress_epsilon", 0.0);
     p.artificial_stress_exponent = j.value("artificial_stress_exponent", 0.0);
     p.integrator = modelFromJson<Integrator>(j, "integrator", file);
+    p.list_skin = j.value("list_skin", kNeighbourListSkin);
     p.cfl = j.at("cfl");
     p.force_cfl = j.at("force_cfl");
     p.start_time = j.at("start_time");

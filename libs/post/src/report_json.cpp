@@ -79,6 +79,7 @@ void setInputs(ReportObject& report, const RunParameters& p) {
   in.set(M::input_density_model, nameOf(p.density_model));
   in.set(M::input_integrator, nameOf(p.integrator));
   in.set(M::input_cfl, p.cfl);
+  in.set(M::input_list_skin, p.list_skin);
   in.set(M::input_end_time_s, p.end_time);
   in.set(M::input_output_interval_s, p.output_interval);
   in.set(M::input_load_interval_s,

@@ -32,7 +32,7 @@ Solver::Solver(const RunParameters& params, ParticleSet& particles)
   if (!(params_.bulk_modulus > 0)) throw Error("solver: bulk modulus not resolved (K = 0)");
   h_ = params_.smoothingLength();
   support_ = params_.kernelSupportRadius();
-  cell_size_ = support_ * (1.0 + kNeighbourListSkin);
+  cell_size_ = support_ * (1.0 + params_.list_skin);
   sound_speed_ = params_.soundSpeed();
   shear_modulus_ = params_.shear_modulus;
   time_ = params_.start_time;
@@ -274,7 +274,7 @@ double Solver::applyReturnMap(double rho, Sym6& dev) const {
 
 void Solver::step() {
   const double t0 = wallSeconds();
-  if (!lists_current_ || 2.0 * drift_ + kStepTravel * support_ > kNeighbourListSkin * support_) {
+  if (!lists_current_ || 2.0 * drift_ + kStepTravel * support_ > params_.list_skin * support_) {
     if (outflow_pending_) removeOutside();
     sortParticles();
   }

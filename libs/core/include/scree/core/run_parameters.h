@@ -35,12 +35,13 @@ struct SymmetryPlane {
   int side = 1;         // +1 or -1
 };
 
-// Verlet lists: the neighbour lists hold every pair within support * (1 + kNeighbourListSkin),
-// and the cells have that side. They stay valid while no pair has closed by more than the
-// skin, that is while twice the largest displacement since the lists were built, plus one more
-// step's travel, stays within the skin; then the particles are sorted and the lists rebuilt. A
+// Verlet lists: the neighbour lists hold every pair within support * (1 + skin), and the
+// cells have that side. They stay valid while no pair has closed by more than the skin, that
+// is while twice the largest displacement since the lists were built, plus one more step's
+// travel, stays within the skin; then the particles are sorted and the lists rebuilt. A
 // larger skin rebuilds less often but lists more pairs that the passes reject
-// (docs/performance.md has the measured trade-off).
+// (docs/performance.md, docs/speed.md "The neighbour lists' skin" have the measured
+// trade-off). The skin is RunParameters::list_skin (time.list_skin), by default this.
 inline constexpr double kNeighbourListSkin = 0.1;
 
 struct RunParameters {
@@ -168,6 +169,8 @@ struct RunParameters {
   // solver_sleep.cpp).
   double sleep_speed = 0;   // m/s
   double sleep_hold = 0.1;  // s
+  // The neighbour lists' skin, a fraction of the kernel support (time.list_skin; above).
+  double list_skin = kNeighbourListSkin;
 
   std::vector<std::string> wall_names;
   // Mirror planes (set by sphprep from symmetry:); empty: the scene is simulated whole.
@@ -175,8 +178,8 @@ struct RunParameters {
 
   double kernelSupportRadius() const;  // the kernel's support (models.h) at h
   // The solver's neighbour lists hold every pair within this: the support times
-  // (1 + kNeighbourListSkin).
-  double neighbourListRadius() const { return kernelSupportRadius() * (1.0 + kNeighbourListSkin); }
+  // (1 + list_skin).
+  double neighbourListRadius() const { return kernelSupportRadius() * (1.0 + list_skin); }
   double smoothingLength() const { return smoothing_ratio * particle_spacing; }
   // Fastest elastic wave, sqrt((K + 4 G / 3) / rho0) (SPEC section 3): the time step's.
   double soundSpeed() const;

@@ -433,6 +433,8 @@
     "density.model")                                                                               \
   X(input_integrator, CSG, inputs, "integrator", "", setup, yes, "integrator", "time.integrator")  \
   X(input_cfl, CSG, inputs, "cfl", "", setup, yes, "CFL number", "time.cfl")                       \
+  X(input_list_skin, CSG, inputs, "list_skin", "", setup, yes, "neighbour-list skin",              \
+    "time.list_skin (a fraction of the kernel support)")                                           \
   X(input_end_time_s, CSG, inputs, "end_time_s", "s", setup, yes, "end time", "time.end")          \
   X(input_output_interval_s, CSG, inputs, "output_interval_s", "s", setup, yes, "frame interval",  \
     "time.output_interval")                                                                        \
