@@ -88,8 +88,9 @@ void checkSlabWidths(const ConfigNode& root, const std::vector<SymmetryPlane>& p
         const char* a = kAxisNames[low.axis];
         std::snprintf(buf, sizeof buf,
                       "the slab between %s = %.6g m and %s = %.6g m is %.6g m wide, narrower "
-                      "than the neighbour lists' reach (%.6g m: 1.1 kernel supports): move the "
-                      "planes at least %.6g m apart",
+                      "than the neighbour lists' reach (%.6g m: the kernel support times 1 + "
+                      "time.list_skin): move the planes at least %.6g m apart, or lower "
+                      "time.list_skin",
                       a, low.position, a, high.position, high.position - low.position, list_radius,
                       list_radius);
         root.fail("symmetry", buf);
