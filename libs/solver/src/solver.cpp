@@ -32,7 +32,7 @@ Solver::Solver(const RunParameters& params, ParticleSet& particles)
   if (!(params_.bulk_modulus > 0)) throw Error("solver: bulk modulus not resolved (K = 0)");
   h_ = params_.smoothingLength();
   support_ = params_.kernelSupportRadius();
-  cell_size_ = support_ * (1.0 + params_.list_skin);
+  cell_size_ = params_.neighbourListRadius();  // the support times (1 + skin)
   sound_speed_ = params_.soundSpeed();
   shear_modulus_ = params_.shear_modulus;
   time_ = params_.start_time;
