@@ -130,6 +130,8 @@ TEST(Config, MalformedSetAssignmentsAreErrors) {
   EXPECT_NE(err("material.rho.x=1").find("--set cannot go inside 'material.rho'"),
             std::string::npos);
   EXPECT_NE(err("list.5=1").find("past the end"), std::string::npos);
+  // An index too long for std::size_t is past the end too, not an overflow (found by fuzzing).
+  EXPECT_NE(err("list.99999999999999999999999=1").find("past the end"), std::string::npos);
   EXPECT_NE(err("material.rho=[1").find("not valid YAML"), std::string::npos);
 }
 

@@ -301,6 +301,9 @@ TEST_F(StudyFile, BadStudiesNameTheLine) {
                     "    values: [geo/s.geo]\n"),
               HasSubstr("study.yaml:3: key 'parameters.x.key': case key 'walls.stakse.file': "
                         "'walls' has no entry named 'stakse' (its entries: floor, stakes)"));
+  EXPECT_THAT(error("base: case.yaml\nparameters:\n  x:\n    key: walls.99999999999999999999.file\n"
+                    "    values: [geo/s.geo]\n"),
+              HasSubstr("'walls' has 2 entries: no index 99999999999999999999"));
   EXPECT_THAT(error("base: case.yaml\nparameters:\n  x:\n    key: dp.value\n    values: [1]\n"),
               HasSubstr("'dp' is a single value, not a section"));
   EXPECT_THAT(error("base: case.yaml\nparameters:\n  x:\n    key: dp\n    values: [2 cn]\n"),

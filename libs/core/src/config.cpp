@@ -5,14 +5,17 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "scree/core/error.h"
 
@@ -76,7 +79,7 @@ void checkBounds(const ConfigNode& n, std::string_view key, double v, const Dime
 std::size_t listEntry(const YAML::Node& list, const std::string& part, const std::string& listed,
                       const std::string& file, const std::string& key) {
   if (isListIndex(part)) {
-    const auto idx = std::stoul(part);
+    const auto idx = listIndex(part);
     if (idx >= list.size())
       throw InputError(file, 0, key,
                        "--set index " + part + " is past the end of the list '" + listed + "' of " +
@@ -597,6 +600,15 @@ std::vector<std::string> splitDottedKey(std::string_view key) {
 
 bool isListIndex(const std::string& part) {
   return !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+}
+
+std::size_t listIndex(const std::string& part) {
+  std::size_t idx = 0;
+  const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), idx);
+  if (ec == std::errc::result_out_of_range) return std::numeric_limits<std::size_t>::max();
+  if (ec != std::errc() || end != part.data() + part.size())
+    throw std::invalid_argument("not a list index: '" + part + "'");
+  return idx;
 }
 
 }  // namespace scree

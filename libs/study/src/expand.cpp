@@ -52,10 +52,10 @@ ResolvedKey resolveKey(const YAML::Node& tree, const std::string& key) {
     const YAML::Node& here = cur;  // const: a lookup must not add the key
     if (exists && here.IsSequence()) {
       if (scree::isListIndex(part)) {
-        if (std::stoul(part) >= here.size())
+        if (scree::listIndex(part) >= here.size())
           throw std::invalid_argument("'" + walked + "' has " + std::to_string(here.size()) +
                                       " entries: no index " + part);
-        cur.reset(here[std::stoul(part)]);
+        cur.reset(here[scree::listIndex(part)]);
       } else {
         std::string names;
         std::optional<std::size_t> found;
@@ -98,8 +98,9 @@ void applyTo(YAML::Node tree, const std::string& key, const std::string& value) 
   const auto parts = scree::splitDottedKey(key);
   YAML::Node cur = tree;
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
-    YAML::Node next = cur.IsSequence() && scree::isListIndex(parts[k]) ? cur[std::stoul(parts[k])]
-                                                                       : cur[parts[k]];
+    YAML::Node next = cur.IsSequence() && scree::isListIndex(parts[k])
+                          ? cur[scree::listIndex(parts[k])]
+                          : cur[parts[k]];
     cur.reset(next);
   }
   YAML::Node v;
@@ -109,7 +110,7 @@ void applyTo(YAML::Node tree, const std::string& key, const std::string& value) 
     v = YAML::Node(value);
   }
   if (cur.IsSequence() && scree::isListIndex(parts.back()))
-    cur[std::stoul(parts.back())] = v;
+    cur[scree::listIndex(parts.back())] = v;
   else
     cur[parts.back()] = v;
 }

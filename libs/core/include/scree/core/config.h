@@ -116,5 +116,8 @@ class CaseFile {
 // list index ("2") rather than an entry's name or a map key.
 std::vector<std::string> splitDottedKey(std::string_view key);
 bool isListIndex(const std::string& part);
+// The index a list-index part names; one too large for std::size_t reads as the largest
+// (past the end of any list, so the caller's range message applies, not an overflow).
+std::size_t listIndex(const std::string& part);
 
 }  // namespace scree
