@@ -73,5 +73,60 @@ TEST(ParticleSet, PermuteMovesEveryFieldAsAGatherWould) {
     EXPECT_EQ(s.i32(field::kId)[i], static_cast<std::int32_t>(order[i]));
 }
 
+// The solver's sorts move only the sand, behind an unchanged block of walls: a permutation
+// that is the identity on a prefix and a suffix, applied to the part between, and a
+// non-permutation that hides its fault next to the unchanged parts still refused.
+TEST(ParticleSet, PermuteWithUnchangedEndsMovesOnlyTheMiddle) {
+  const std::size_t n = 600;
+  ParticleSet s;
+  addStandardFields(s);
+  s.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.f64(field::kDensity)[i] = 1000.0 + static_cast<double>(i);
+    s.i32(field::kId)[i] = static_cast<std::int32_t>(i);
+  }
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::mt19937 g(11);
+  std::shuffle(order.begin() + 400, order.begin() + 550, g);
+  s.permute(order);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(s.i32(field::kId)[i], static_cast<std::int32_t>(order[i]));
+    EXPECT_EQ(s.f64(field::kDensity)[i], 1000.0 + order[i]);
+  }
+  std::vector<std::uint32_t> reaches_out(n);
+  std::iota(reaches_out.begin(), reaches_out.end(), 0u);
+  reaches_out[450] = 10;  // particle 10 twice: once in place, once moved
+  EXPECT_THROW(s.permute(reaches_out), Error);
+  std::vector<std::uint32_t> identity(n);
+  std::iota(identity.begin(), identity.end(), 0u);
+  s.permute(identity);
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_EQ(s.i32(field::kId)[i], static_cast<std::int32_t>(order[i]));
+}
+
+// An ascending keep (the solver dropping its mirror images, or sand that left) is applied in
+// place; it must give what the gather gives.
+TEST(ParticleSet, AnAscendingKeepGivesTheGather) {
+  const std::size_t n = 300;
+  ParticleSet s;
+  addStandardFields(s);
+  s.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) s.f64(field::kPosition, c)[i] = 10.0 * c + static_cast<double>(i);
+    s.i32(field::kId)[i] = static_cast<std::int32_t>(i);
+  }
+  std::vector<std::uint32_t> kept;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (i < 200 || i % 3 != 0) kept.push_back(i);  // the first 200 stay where they are
+  s.keep(kept);
+  ASSERT_EQ(s.size(), kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    EXPECT_EQ(s.i32(field::kId)[i], static_cast<std::int32_t>(kept[i]));
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(s.f64(field::kPosition, c)[i], 10.0 * c + kept[i]);
+    EXPECT_EQ(s.f64(field::kPosition, 2).size(), kept.size());
+  }
+}
+
 }  // namespace
 }  // namespace scree

@@ -35,9 +35,17 @@ double uniform(std::mt19937& g) {
 
 // Checks the grid against brute force for pairs with r < support; cell_size >= support.
 // Returns the number of pairs checked so a test can assert it was not vacuous.
-std::size_t checkAgainstBruteForce(const Points& p, double support, double cell_size) {
+// With blocks (one 0/1 per point), also checks that block 0 comes first.
+std::size_t checkAgainstBruteForce(const Points& p, double support, double cell_size,
+                                   const std::vector<std::uint8_t>& block = {}) {
   CellGrid grid;
-  grid.build(p.x, p.y, p.z, cell_size);
+  grid.build(p.x, p.y, p.z, cell_size, block);
+  if (!block.empty()) {
+    const auto first = static_cast<std::size_t>(std::count(block.begin(), block.end(), 0));
+    EXPECT_EQ(grid.secondBlockBegin(), first);
+    for (std::size_t k = 0; k < p.size(); ++k)
+      EXPECT_EQ(block[grid.sortedOrder()[k]], k < first ? 0 : 1) << "sorted particle " << k;
+  }
   const auto order = grid.sortedOrder();
   const std::size_t n = p.size();
   EXPECT_EQ(order.size(), n);
@@ -92,6 +100,50 @@ TEST(CellGrid, FindsEveryPairOfRandomPoints) {
   EXPECT_GT(checkAgainstBruteForce(p, support, support), 15000u);
   // The solver's cells carry a skin (support * 1.025); larger cells must still work.
   checkAgainstBruteForce(p, support, support * 1.025);
+}
+
+TEST(CellGrid, TwoBlocksFindEveryPairAcrossThem) {
+  // The solver's walls (block 0) and sand (block 1): every pair within and across the blocks
+  // is still a candidate, with the blocks in that order.
+  std::mt19937 g(20261225);
+  Points p;
+  std::vector<std::uint8_t> block;
+  for (int i = 0; i < 1500; ++i) {
+    const double a = uniform(g), b = uniform(g), c = uniform(g);
+    p.add(0.6 * a, 0.4 * b, 0.3 * c);
+    block.push_back(static_cast<std::uint8_t>(g() % 3 == 0));  // a third in block 1
+  }
+  EXPECT_GT(checkAgainstBruteForce(p, 0.05, 0.05 * 1.1, block), 10000u);
+  // One block empty, either way.
+  checkAgainstBruteForce(p, 0.05, 0.05, std::vector<std::uint8_t>(p.size(), 0));
+  checkAgainstBruteForce(p, 0.05, 0.05, std::vector<std::uint8_t>(p.size(), 1));
+}
+
+TEST(CellGrid, ASortedFirstBlockStaysInPlace) {
+  // Block 0 sorted once keeps its order when only block 1 moves: the walls' part of the
+  // solver's later permutations is the identity.
+  std::mt19937 g(5);
+  Points p;
+  std::vector<std::uint8_t> block;
+  for (int i = 0; i < 400; ++i) {
+    p.add(uniform(g), uniform(g), uniform(g));
+    block.push_back(static_cast<std::uint8_t>(i % 4 == 0));
+  }
+  p.add(0.0, 0.0, 0.0), block.push_back(0);  // fixes the box: block 1 stays inside it
+  p.add(1.0, 1.0, 1.0), block.push_back(0);
+  CellGrid grid;
+  grid.build(p.x, p.y, p.z, 0.1, block);
+  const auto reorder = [&](auto& v) {
+    auto copy = v;
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] = copy[grid.sortedOrder()[k]];
+  };
+  reorder(p.x), reorder(p.y), reorder(p.z), reorder(block);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (block[i] != 0) p.x[i] = 0.99 * uniform(g);  // block 1 moves
+  grid.build(p.x, p.y, p.z, 0.1, block);
+  const std::uint32_t first = grid.secondBlockBegin();
+  EXPECT_EQ(first, 302u);
+  for (std::uint32_t k = 0; k < first; ++k) EXPECT_EQ(grid.sortedOrder()[k], k);
 }
 
 TEST(CellGrid, FindsEveryPairOnCellEdges) {

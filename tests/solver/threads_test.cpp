@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <numbers>
 #include <span>
@@ -65,6 +66,7 @@ struct Outcome {
   ParticleSet particles;
   double time = 0;
   long steps = 0, sorts = 0;
+  std::size_t chunks = 0;  // of the pair passes at the end
   GuardWarnings warnings;
   std::vector<std::array<double, 3>> wall_forces;
 };
@@ -88,6 +90,7 @@ void record(Solver& solver, Outcome& o) {
   o.time = solver.time();
   o.steps = solver.stepCount();
   o.sorts = solver.phaseSeconds().sorts;
+  o.chunks = solver.pairChunks();
   o.warnings = solver.guardWarnings();
   o.wall_forces = solver.wallForceByWall();
 }
@@ -164,6 +167,42 @@ TEST(Threads, TheLeapfrogOnAWalledCoulombGuardedSceneIsBitIdenticalOnOneAndTwoTh
   EXPECT_GE(one.sorts, 2) << "the particles were sorted only at the start";
   EXPECT_EQ(one.sorts, two.sorts);
   EXPECT_NE(one.wall_forces[1][0], 0.0) << "the sand never touched the stake";
+}
+
+// Walls sort in a block of their own, ahead of the sand (CellGrid, NeighbourList::colour): a
+// long sand bed sliding on a floor must still be cut into chunks that two threads share, and
+// give the same bits on 1 and 2 threads. (The scene above is too small to be cut at all.)
+TEST(Threads, ALongBedOnAFloorIsCutIntoChunksAndBitIdenticalOnOneAndTwoThreads) {
+  RunParameters p = parameters(Integrator::leapfrog);
+  p.domain_max[0] = 1.0;
+  const double dp = p.particle_spacing, mass = latticeMass(p);
+  ParticleSet start;
+  addStandardFields(start);
+  for (int k = 0; k < 4; ++k)  // sand 60 x 4 x 4, sliding along x at 0.5 m/s
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 60; ++i) {
+        addParticle(start, p, mass, (i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp, kSand);
+        start.f64(field::kVelocity, 0)[start.size() - 1] = 0.5;
+      }
+  for (int k = -2; k < 0; ++k)  // floor: two layers, 5 dp beyond the sand on every side
+    for (int j = -5; j < 9; ++j)
+      for (int i = -5; i < 70; ++i) {
+        addParticle(start, p, mass, (i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp, kWall);
+        start.f64(field::kNormal, 2)[start.size() - 1] = 1.0;
+      }
+  std::array<ParticleSet, 2> sets{start, start};
+  std::array<std::size_t, 2> chunks{};
+  const int before = omp_get_max_threads();
+  for (int run = 0; run < 2; ++run) {
+    omp_set_num_threads(run + 1);
+    Solver solver(p, sets[static_cast<std::size_t>(run)]);
+    for (int s = 0; s < 200; ++s) solver.step();
+    chunks[static_cast<std::size_t>(run)] = solver.pairChunks();
+  }
+  omp_set_num_threads(before);
+  EXPECT_GT(chunks[1], 3u) << "the pairs run as one chunk: two threads never share them";
+  EXPECT_EQ(chunks[0], chunks[1]);
+  expectSameParticles(sets[0], sets[1]);
 }
 
 // What a checkpoint keeps of a set: the fields marked in_checkpoint (io::writeCheckpoint), and

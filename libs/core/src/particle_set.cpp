@@ -83,16 +83,27 @@ std::span<const std::int32_t> ParticleSet::i32(std::string_view name, int compon
 void ParticleSet::permute(std::span<const std::uint32_t> order) {
   const std::size_t n = size_;
   if (order.size() != n) throw Error("permutation size does not match the particle count");
-  moved_.assign((n + 63) / 64, 0);
-  const auto bit = [&](std::size_t k) { return (moved_[k / 64] >> (k % 64)) & 1u; };
-  const auto mark = [&](std::size_t k) { moved_[k / 64] |= std::uint64_t{1} << (k % 64); };
-  for (const std::uint32_t k : order) {
-    if (k >= n || bit(k)) throw Error("particle reordering is not a permutation");
+  // [first, last): the particles that move; outside it order is the identity.
+  std::size_t first = 0, last = n;
+  while (first < n && order[first] == first) ++first;
+  while (last > first && order[last - 1] == last - 1) --last;
+  if (first == last) return;
+  const std::size_t span = last - first;
+  moved_.assign((span + 63) / 64, 0);
+  const auto bit = [&](std::size_t k) {
+    return (moved_[(k - first) / 64] >> ((k - first) % 64)) & 1u;
+  };
+  const auto mark = [&](std::size_t k) {
+    moved_[(k - first) / 64] |= std::uint64_t{1} << ((k - first) % 64);
+  };
+  for (std::size_t i = first; i < last; ++i) {
+    const std::uint32_t k = order[i];
+    if (k < first || k >= last || bit(k)) throw Error("particle reordering is not a permutation");
     mark(k);
   }
   const auto apply = [&](auto& column) {
     std::fill(moved_.begin(), moved_.end(), 0);
-    for (std::size_t start = 0; start < n; ++start) {
+    for (std::size_t start = first; start < last; ++start) {
       if (order[start] == start || bit(start)) continue;
       const auto saved = column[start];
       std::size_t j = start;
@@ -117,6 +128,23 @@ void ParticleSet::keep(std::span<const std::uint32_t> kept) {
   for (const std::uint32_t k : kept)
     if (k >= size_) throw Error("kept particle index out of range");
   const std::size_t n = kept.size();
+  const bool ascending = std::adjacent_find(kept.begin(), kept.end(),
+                                            [](auto a, auto b) { return a >= b; }) == kept.end();
+  if (ascending) {
+    // kept[i] >= i: a forward copy from the first particle that goes reads nothing it wrote.
+    std::size_t first = 0;
+    while (first < n && kept[first] == first) ++first;
+    const auto compact = [&](auto& c) {
+      for (std::size_t i = first; i < n; ++i) c[i] = c[kept[i]];
+      c.resize(n);
+    };
+    for (auto& f : f64_)
+      for (auto& c : f) compact(c);
+    for (auto& f : i32_)
+      for (auto& c : f) compact(c);
+    size_ = n;
+    return;
+  }
   std::vector<double> tmp_d(n);
   std::vector<std::int32_t> tmp_i(n);
   for (auto& f : f64_)

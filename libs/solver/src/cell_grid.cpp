@@ -10,7 +10,8 @@
 namespace scree::solver {
 
 void CellGrid::build(std::span<const double> x, std::span<const double> y,
-                     std::span<const double> z, double cell_size) {
+                     std::span<const double> z, double cell_size,
+                     std::span<const std::uint8_t> block) {
   const std::size_t n = x.size();
   cell_size_ = cell_size;
   double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
@@ -50,7 +51,12 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y,
   if (total > 4e8)
     throw Error("neighbour grid of " + std::to_string(total) +
                 " cells is too large: the particles are spread far apart");
-  const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_ * nz_;
+  if (!block.empty() && block.size() != n)
+    throw Error("neighbour grid: one block number per particle expected");
+  blocks_ = block.empty() ? 1 : 2;
+  cells_ = static_cast<std::uint32_t>(total);
+  const std::size_t ncell = static_cast<std::size_t>(cells_);
+  const std::size_t nbucket = ncell * blocks_;
 
   cell_of_.resize(n);
   const double inv = 1.0 / cell_size;
@@ -64,16 +70,19 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y,
     cell_of_[i] = idx(u[i], axis_[0], nx_) +
                   nx_ * (idx(v[i], axis_[1], ny_) + ny_ * idx(w[i], axis_[2], nz_));
   }
-  // Counting sort: stable, O(N + cells).
-  cell_start_.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
-  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  // Counting sort by (block, cell): stable, O(N + cells).
+  const auto bucket = [&](std::size_t i) {
+    return block.empty() ? cell_of_[i] : (block[i] != 0 ? cells_ : 0u) + cell_of_[i];
+  };
+  cell_start_.assign(nbucket + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[bucket(i) + 1];
+  for (std::size_t c = 0; c < nbucket; ++c) cell_start_[c + 1] += cell_start_[c];
   order_.resize(n);
   sorted_cell_.resize(n);
   std::vector<std::uint32_t>& cursor = scratch_;
   cursor.assign(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t k = cursor[cell_of_[i]]++;
+    const std::uint32_t k = cursor[bucket(i)]++;
     order_[k] = static_cast<std::uint32_t>(i);
     sorted_cell_[k] = cell_of_[i];
   }

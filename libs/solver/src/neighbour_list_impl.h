@@ -11,13 +11,17 @@ namespace scree::solver {
 
 template <class Wanted, class Keep>
 void NeighbourList::build(const CellGrid& grid, const double* x, const double* y, const double* z,
-                          double radius, Wanted&& wanted, Keep&& keep) {
+                          double radius, std::uint32_t from, Wanted&& wanted, Keep&& keep) {
   const auto n = static_cast<std::int64_t>(grid.particleCount());
   const double r2max = radius * radius;
   const int threads = std::min(omp_get_max_threads(), 255);
   per_thread_.resize(static_cast<std::size_t>(threads));
   begin_.resize(static_cast<std::size_t>(n));
   owner_.resize(static_cast<std::size_t>(n));
+  // Below `from`: empty lists in thread 0's buffer, ending where its first particle's begin.
+  const std::int64_t start = std::min<std::int64_t>(from, n);
+  std::fill(begin_.begin(), begin_.begin() + start, 0u);
+  std::fill(owner_.begin(), owner_.begin() + start, std::uint8_t{0});
 #pragma omp parallel num_threads(threads)
   {
     const auto t = static_cast<std::uint8_t>(omp_get_thread_num());
@@ -27,7 +31,7 @@ void NeighbourList::build(const CellGrid& grid, const double* x, const double* y
     // buffer does not grow by doubling (which leaves up to half of it unused).
     mine.reserve(last_size_.size() > t ? last_size_[t] + last_size_[t] / 16 : 0);
 #pragma omp for schedule(static)
-    for (std::int64_t k = 0; k < n; ++k) {
+    for (std::int64_t k = start; k < n; ++k) {
       const auto kk = static_cast<std::uint32_t>(k);
       const auto first = static_cast<std::uint32_t>(mine.size());
       if (wanted(kk)) {

@@ -138,23 +138,44 @@ void Solver::writeWallReactions() {
 void Solver::sortParticles() {
   derivatives_current_ = false;
   if (!params_.symmetry_planes.empty()) makeMirrorImages();
+  // Walls in the grid's first block, sand in the second (CellGrid): walls never move, so
+  // after the first sort only the sand is permuted.
+  {
+    const auto k = particles_.i32(field::kKind);
+    sort_block_.resize(k.size());
+    std::transform(k.begin(), k.end(), sort_block_.begin(),
+                   [](std::int32_t value) { return std::uint8_t{value == kSand}; });
+  }
   grid_.build(particles_.f64(field::kPosition, 0), particles_.f64(field::kPosition, 1),
-              particles_.f64(field::kPosition, 2), cell_size_);
+              particles_.f64(field::kPosition, 2), cell_size_, sort_block_);
   particles_.permute(grid_.sortedOrder());
   auto k = particles_.i32(field::kKind);
   auto& kind = fields_.kind;
   std::transform(k.begin(), k.end(), kind.begin(),
                  [](std::int32_t value) { return static_cast<std::uint8_t>(value); });
+  const std::uint32_t sand_begin = grid_.secondBlockBegin();
   // Wall particles with no sand within a cell take no part in the step: nothing reads them.
   grid_.markCellsNear([&](std::uint32_t j) { return kind[j] == kSand; }, cells_near_sand_);
   // Sand always; walls only where sand may reach them: the step's particles, and the ones
-  // given neighbour lists.
-  const auto near_sand = [&](std::uint32_t p) {
-    return kind[p] == kSand || cells_near_sand_[grid_.cellOf(p)] != 0;
-  };
+  // given neighbour lists. In cell order, walls and sand merged (a wall before the sand of
+  // its cell), as NeighbourList::colour cuts them into chunks of neighbouring cells.
   active_.clear();
-  for (std::uint32_t i = 0; i < kind.size(); ++i)
-    if (near_sand(i)) active_.push_back(i);
+  {
+    const auto n = static_cast<std::uint32_t>(kind.size());
+    std::uint32_t w = 0, p = sand_begin;
+    const auto next_wall = [&] {
+      while (w < sand_begin && cells_near_sand_[grid_.cellOf(w)] == 0) ++w;
+    };
+    next_wall();
+    while (w < sand_begin || p < n) {
+      if (p >= n || (w < sand_begin && grid_.cellOf(w) <= grid_.cellOf(p))) {
+        active_.push_back(w++);
+        next_wall();
+      } else {
+        active_.push_back(p++);
+      }
+    }
+  }
   // Walls never move, so a wall's half-step position is its position, set here once per sort
   // for every wall (a summed density of an active wall reads walls beyond the active cells);
   // the predictor writes the sand's.
@@ -181,13 +202,13 @@ void Solver::sortParticles() {
   // continuity term comes from the sand's pairs.
   neighbours_.build(
       grid_, particles_.f64(field::kPosition, 0).data(), particles_.f64(field::kPosition, 1).data(),
-      particles_.f64(field::kPosition, 2).data(), cell_size_,
+      particles_.f64(field::kPosition, 2).data(), cell_size_, sand_begin,
       [&](std::uint32_t p) { return kind[p] == kSand; },
       [&](std::uint32_t owner, std::uint32_t j) {
         return j != owner &&
                (kind[j] != kSand || (j > owner && !(sleep && sleeping_[owner] && sleeping_[j])));
       });
-  neighbours_.colour(active_);
+  neighbours_.colour(active_, sand_begin);
   if (summation_) std::visit([&](const auto& kernel) { sumWallDensities(kernel); }, kernel_);
   lists_current_ = true;
 }

@@ -43,10 +43,13 @@ class ParticleSet {
   std::span<const std::int32_t> i32(std::string_view name, int component = 0) const;
 
   // Reorders every field: new particle i is old particle order[i]. In place (no copy of a
-  // field: a bit per particle of scratch), throws unless order is a permutation.
+  // field: a bit per particle of scratch), throws unless order is a permutation. Only the
+  // span between the first and the last particle that moves is touched: the solver keeps its
+  // walls, which never move, in an unchanged block at the front.
   void permute(std::span<const std::uint32_t> order);
   // Keeps only the particles listed (new particle i is old particle kept[i]): how the solver
-  // removes a particle that left the domain when the user chose guards.action: warn.
+  // removes a particle that left the domain when the user chose guards.action: warn. An
+  // ascending list is applied in place from the first particle that goes.
   void keep(std::span<const std::uint32_t> kept);
   // Appends the particles of another set with the same fields (matched by name).
   void append(const ParticleSet& other);

@@ -5,6 +5,12 @@
 // ordered by their number of cells, fewest first (CellGrid::build). The three cells
 // (ix-1..ix+1, iy, iz) then hold one contiguous range of sorted particles: a neighbour query
 // scans 9 contiguous ranges.
+//
+// Blocks: given a block number per particle (0 or 1), the sort is by block first, then by
+// cell, so block 0 comes first in cell order and block 1 after it, and a query scans the 9
+// ranges of each block. The solver puts the walls in block 0: they never move, so after the
+// first sort their order, and so their part of every later permutation, is the identity, and
+// only the sand is moved (ParticleSet::permute skips an unchanged prefix).
 #include <algorithm>
 #include <cstdint>
 #include <span>
@@ -17,8 +23,9 @@ class CellGrid {
   // Bins the points (already in any order) and computes the sorting permutation:
   // sortedOrder()[k] is the index of the k-th particle in cell order. Stable: particles of one
   // cell keep their relative order, so the result depends only on the input.
+  // block (empty, or one 0/1 per particle in input order) splits the order into two blocks.
   void build(std::span<const double> x, std::span<const double> y, std::span<const double> z,
-             double cell_size);
+             double cell_size, std::span<const std::uint8_t> block = {});
 
   std::span<const std::uint32_t> sortedOrder() const { return order_; }
 
@@ -41,14 +48,21 @@ class CellGrid {
         if (jy < 0 || jy >= static_cast<int>(ny_)) continue;
         const std::uint32_t row =
             nx_ * (static_cast<std::uint32_t>(jy) + ny_ * static_cast<std::uint32_t>(jz));
-        const std::uint32_t b = cell_start_[row + static_cast<std::uint32_t>(x0)];
-        const std::uint32_t e = cell_start_[row + static_cast<std::uint32_t>(x1) + 1];
-        for (std::uint32_t j = b; j < e; ++j) f(j);
+        for (std::uint32_t block = 0; block < blocks_; ++block) {
+          const std::uint32_t base = block * cells_ + row;
+          const std::uint32_t b = cell_start_[base + static_cast<std::uint32_t>(x0)];
+          const std::uint32_t e = cell_start_[base + static_cast<std::uint32_t>(x1) + 1];
+          for (std::uint32_t j = b; j < e; ++j) f(j);
+        }
       }
     }
   }
 
   bool built() const { return !cell_start_.empty(); }
+  // The first sorted particle of block 1 (particleCount() without blocks or with none in 1).
+  std::uint32_t secondBlockBegin() const {
+    return blocks_ > 1 ? cell_start_[cells_] : static_cast<std::uint32_t>(sorted_cell_.size());
+  }
   std::size_t particleCount() const { return sorted_cell_.size(); }
   std::uint32_t cellOf(std::uint32_t k) const { return sorted_cell_[k]; }
   // near[c] = 1 for every cell c within one cell (27-cell block) of a sorted particle k with
@@ -72,7 +86,7 @@ class CellGrid {
                  nx_ * (static_cast<std::uint32_t>(jy) + ny_ * static_cast<std::uint32_t>(jz))] = 1;
     }
   }
-  std::size_t cellCount() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
+  std::size_t cellCount() const { return cells_; }
   std::size_t bytesPerParticle() const;
 
  private:
@@ -80,10 +94,12 @@ class CellGrid {
   double origin_[3] = {0, 0, 0};
   int axis_[3] = {0, 1, 2};  // the index axes, fastest first: axis_[0] is 0 for x, 1 for y, 2 for z
   std::uint32_t nx_ = 0, ny_ = 0, nz_ = 0;  // cells along the index axes axis_[0], [1], [2]
+  std::uint32_t cells_ = 0;                 // nx_ ny_ nz_
+  std::uint32_t blocks_ = 1;                // 2 when built with blocks
   std::vector<std::uint32_t> cell_of_;      // cell of each input particle
   std::vector<std::uint32_t> order_;        // permutation to cell order
   std::vector<std::uint32_t> sorted_cell_;  // cell of each sorted particle
-  std::vector<std::uint32_t> cell_start_;   // first sorted particle of each cell, plus end
+  std::vector<std::uint32_t> cell_start_;   // first sorted particle of each (block, cell), + end
   std::vector<std::uint32_t> scratch_;      // insertion cursors, kept to avoid reallocation
 };
 

@@ -27,11 +27,12 @@ namespace scree::solver {
 
 class NeighbourList {
  public:
-  // Lists, for every particle k with wanted(k), the candidates j (k itself included) with
-  // |x_k - x_j| < radius and keep(k, j). Others get an empty list.
+  // Lists, for every particle k from `from` on with wanted(k), the candidates j (k itself
+  // included) with |x_k - x_j| < radius and keep(k, j). Others get an empty list. (The
+  // threads share the particles from `from` on: the solver's sand, the grid's second block.)
   template <class Wanted, class Keep>
   void build(const CellGrid& grid, const double* x, const double* y, const double* z, double radius,
-             Wanted&& wanted, Keep&& keep);
+             std::uint32_t from, Wanted&& wanted, Keep&& keep);
 
   std::span<const std::uint32_t> of(std::uint32_t k) const {
     // A thread's block of particles is contiguous (schedule static), so k's entries end where
@@ -42,9 +43,10 @@ class NeighbourList {
                                   : static_cast<std::uint32_t>(entries.size());
     return {entries.data() + begin_[k], end - begin_[k]};
   }
-  // Cuts owners (ascending particle indices; those without a list write to themselves only)
-  // into chunks for forEachOwnerColoured, as many as up to kMaxChunks allows.
-  void colour(std::span<const std::uint32_t> owners);
+  // Cuts owners (in cell order, CellGrid; those without a list write to themselves only)
+  // into chunks for forEachOwnerColoured, as many as up to kMaxChunks allows. split is the
+  // first particle of the grid's second block (the particle count without blocks).
+  void colour(std::span<const std::uint32_t> owners, std::uint32_t split);
   // Calls f(a) for every owner index a (into the owners given to colour), chunk by chunk,
   // colour by colour. Call it from inside an OpenMP parallel region, by every thread.
   template <class F>

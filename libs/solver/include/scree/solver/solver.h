@@ -152,6 +152,7 @@ class Solver {
   // per-particle pass skips them; a scene's far walls (a long panel, a wide plane) then cost
   // only their share of the sort.
   std::vector<std::uint32_t> active_;
+  std::vector<std::uint8_t> sort_block_;  // the grid block of each particle (sand 1) at a sort
   bool check_all_ = true;  // the next guard check covers every particle (set by each sort)
   StepFields fields_;
   bool summation_ = true;  // density_model summation
