@@ -1,5 +1,6 @@
 add_library(scree_core
   src/config.cpp
+  src/config_overrides.cpp
   src/error.cpp
   src/log.cpp
   src/mirror_images.cpp
