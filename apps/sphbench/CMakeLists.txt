@@ -1,4 +1,4 @@
-add_executable(sphbench main.cpp)
+add_executable(sphbench main.cpp machine_info.cpp)
 target_link_libraries(sphbench PRIVATE scree::core scree::geometry scree::solver CLI11::CLI11
                                        nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
                                        scree_warnings)
