@@ -147,10 +147,10 @@ class Solver {
   CellGrid grid_;
   NeighbourList neighbours_;
   std::vector<std::uint8_t> cells_near_sand_;  // per cell, after each sort
-  // The particles a step works on, ascending, after each sort: the sand and the walls in cells
-  // near it. The others are walls that no list reads and whose state cannot change, so every
-  // per-particle pass skips them; a scene's far walls (a long panel, a wide plane) then cost
-  // only their share of the sort.
+  // The particles a step works on, after each sort: the sand and the walls in cells near it,
+  // in cell order (walls and sand merged: sortParticles). The others are walls that no list reads
+  // and whose state cannot change, so every per-particle pass skips them; a scene's far walls (a
+  // long panel, a wide plane) then cost only their share of the sort.
   std::vector<std::uint32_t> active_;
   std::vector<std::uint8_t> sort_block_;  // the grid block of each particle (sand 1) at a sort
   bool check_all_ = true;  // the next guard check covers every particle (set by each sort)

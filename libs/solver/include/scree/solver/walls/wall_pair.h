@@ -52,7 +52,7 @@ struct WallOwner {
 // pass, wallReactions when the walls' forces are wanted). Sand owns its pairs with walls, so
 // a sand particle's list holds every wall particle within its reach.
 struct WallPassContext {
-  const std::vector<std::uint32_t>& active;  // the step's particles, ascending
+  const std::vector<std::uint32_t>& active;  // the step's particles, in cell order
   const std::uint8_t* kind;                  // ParticleKind
   const NeighbourList& lists;
   const double *x, *y, *z;  // positions of the state evaluated
