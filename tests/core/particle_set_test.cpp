@@ -16,14 +16,33 @@
 namespace scree {
 namespace {
 
-TEST(ParticleSet, KeepDropsTheUnlistedParticlesFromEveryField) {
+// n particles whose fields tell them apart: id i, position (i, 10 + i, 20 + i), velocity
+// (i, 0.5 + i, 1 + i), density 1000 + i.
+ParticleSet numberedSet(std::size_t n) {
   ParticleSet s;
   addStandardFields(s);
-  s.resize(5);
-  for (std::size_t i = 0; i < 5; ++i) {
-    for (int c = 0; c < 3; ++c) s.f64(field::kPosition, c)[i] = 10.0 * c + static_cast<double>(i);
+  s.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto d = static_cast<double>(i);
+    for (int c = 0; c < 3; ++c) {
+      s.f64(field::kPosition, c)[i] = 10.0 * c + d;
+      s.f64(field::kVelocity, c)[i] = 0.5 * c + d;
+    }
+    s.f64(field::kDensity)[i] = 1000.0 + d;
     s.i32(field::kId)[i] = static_cast<std::int32_t>(i);
   }
+  return s;
+}
+
+// The order that moves nothing: 0, 1, ..., n - 1.
+std::vector<std::uint32_t> unchangedOrder(std::size_t n) {
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  return order;
+}
+
+TEST(ParticleSet, KeepDropsTheUnlistedParticlesFromEveryField) {
+  ParticleSet s = numberedSet(5);
   const std::vector<std::uint32_t> kept{4, 0, 2};
   s.keep(kept);
   ASSERT_EQ(s.size(), 3u);
@@ -45,15 +64,8 @@ TEST(ParticleSet, KeepDropsTheUnlistedParticlesFromEveryField) {
 // fixed points, short and long cycles; then orders that are not permutations are refused.
 TEST(ParticleSet, PermuteMovesEveryFieldAsAGatherWould) {
   const std::size_t n = 1000;
-  ParticleSet s;
-  addStandardFields(s);
-  s.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) s.f64(field::kVelocity, c)[i] = 0.5 * c + static_cast<double>(i);
-    s.i32(field::kId)[i] = static_cast<std::int32_t>(i);
-  }
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
+  ParticleSet s = numberedSet(n);
+  std::vector<std::uint32_t> order = unchangedOrder(n);
   std::mt19937 g(3);
   std::shuffle(order.begin() + 500, order.end(), g);  // one part shuffled: long cycles
   for (std::size_t i = 0; i + 1 < 200; i += 4) std::swap(order[i], order[i + 1]);  // 2-cycles
@@ -78,15 +90,8 @@ TEST(ParticleSet, PermuteMovesEveryFieldAsAGatherWould) {
 // non-permutation that hides its fault next to the unchanged parts still refused.
 TEST(ParticleSet, PermuteWithUnchangedEndsMovesOnlyTheMiddle) {
   const std::size_t n = 600;
-  ParticleSet s;
-  addStandardFields(s);
-  s.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    s.f64(field::kDensity)[i] = 1000.0 + static_cast<double>(i);
-    s.i32(field::kId)[i] = static_cast<std::int32_t>(i);
-  }
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
+  ParticleSet s = numberedSet(n);
+  std::vector<std::uint32_t> order = unchangedOrder(n);
   std::mt19937 g(11);
   std::shuffle(order.begin() + 400, order.begin() + 550, g);
   s.permute(order);
@@ -94,13 +99,10 @@ TEST(ParticleSet, PermuteWithUnchangedEndsMovesOnlyTheMiddle) {
     EXPECT_EQ(s.i32(field::kId)[i], static_cast<std::int32_t>(order[i]));
     EXPECT_EQ(s.f64(field::kDensity)[i], 1000.0 + order[i]);
   }
-  std::vector<std::uint32_t> reaches_out(n);
-  std::iota(reaches_out.begin(), reaches_out.end(), 0u);
+  std::vector<std::uint32_t> reaches_out = unchangedOrder(n);
   reaches_out[450] = 10;  // particle 10 twice: once in place, once moved
   EXPECT_THROW(s.permute(reaches_out), Error);
-  std::vector<std::uint32_t> identity(n);
-  std::iota(identity.begin(), identity.end(), 0u);
-  s.permute(identity);
+  s.permute(unchangedOrder(n));
   for (std::size_t i = 0; i < n; ++i)
     EXPECT_EQ(s.i32(field::kId)[i], static_cast<std::int32_t>(order[i]));
 }
@@ -109,13 +111,7 @@ TEST(ParticleSet, PermuteWithUnchangedEndsMovesOnlyTheMiddle) {
 // place; it must give what the gather gives.
 TEST(ParticleSet, AnAscendingKeepGivesTheGather) {
   const std::size_t n = 300;
-  ParticleSet s;
-  addStandardFields(s);
-  s.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) s.f64(field::kPosition, c)[i] = 10.0 * c + static_cast<double>(i);
-    s.i32(field::kId)[i] = static_cast<std::int32_t>(i);
-  }
+  ParticleSet s = numberedSet(n);
   std::vector<std::uint32_t> kept;
   for (std::uint32_t i = 0; i < n; ++i)
     if (i < 200 || i % 3 != 0) kept.push_back(i);  // the first 200 stay where they are
