@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -67,9 +68,13 @@ std::string phaseSplit(const solver::PhaseSeconds& a, const solver::PhaseSeconds
   std::string out;
   for (const auto& [name, seconds] : parts) {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "%s%s %.3g s (%.0f %%)", out.empty() ? "" : ", ", name, seconds,
+    std::snprintf(buf, sizeof buf, "%s%s %.3g s (%.0f %%", out.empty() ? "" : ", ", name, seconds,
                   100.0 * seconds / std::max(wall, 1e-9));
     out += buf;
+    // How many sorts and list rebuilds the sort time is for (time.list_skin sets how often).
+    if (out.size() == std::strlen(buf))
+      out += ", " + std::to_string(b.sorts - a.sorts) + " rebuilds";
+    out += ')';
   }
   return out;
 }
