@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // ParticleSet::keep, by which the solver removes sand that left the domain (guards.action:
 // warn): every field and component keeps the listed particles in the listed order; and
-// ParticleSet::permute, the solver's sort, which reorders in place cycle by cycle.
+// ParticleSet::permute, the solver's sort, which reorders the span that moves.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -60,7 +60,7 @@ TEST(ParticleSet, KeepDropsTheUnlistedParticlesFromEveryField) {
   EXPECT_THROW(s.keep(bad), Error);
 }
 
-// In-place permutation against the plain gather new[i] = old[order[i]], on a permutation with
+// The permutation against the plain gather new[i] = old[order[i]], on a permutation with
 // fixed points, short and long cycles; then orders that are not permutations are refused.
 TEST(ParticleSet, PermuteMovesEveryFieldAsAGatherWould) {
   const std::size_t n = 1000;
@@ -122,6 +122,29 @@ TEST(ParticleSet, AnAscendingKeepGivesTheGather) {
     for (int c = 0; c < 3; ++c) EXPECT_EQ(s.f64(field::kPosition, c)[i], 10.0 * c + kept[i]);
     EXPECT_EQ(s.f64(field::kPosition, 2).size(), kept.size());
   }
+}
+
+// keepFirstAnd, by which the solver drops its mirror images without listing its walls: the
+// same particles as keep() of the prefix and the list, and lists that are not ascending or
+// reach into the prefix refused.
+TEST(ParticleSet, KeepingAPrefixAndAListGivesTheKeepOfBoth) {
+  const std::size_t n = 300, first = 120;
+  ParticleSet s = numberedSet(n);
+  std::vector<std::uint32_t> after;
+  for (auto i = static_cast<std::uint32_t>(first); i < n; ++i)
+    if (i % 4 != 1) after.push_back(i);
+  s.keepFirstAnd(first, after);
+  ASSERT_EQ(s.size(), first + after.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const std::uint32_t was = i < first ? static_cast<std::uint32_t>(i) : after[i - first];
+    EXPECT_EQ(s.i32(field::kId)[i], static_cast<std::int32_t>(was));
+    EXPECT_EQ(s.f64(field::kVelocity, 1)[i], 0.5 + was);
+  }
+  EXPECT_EQ(s.f64(field::kDensity).size(), s.size());
+  const std::vector<std::uint32_t> into_prefix{119, 130}, descending{150, 140};
+  EXPECT_THROW(s.keepFirstAnd(first, into_prefix), Error);
+  EXPECT_THROW(s.keepFirstAnd(first, descending), Error);
+  EXPECT_THROW(s.keepFirstAnd(s.size() + 1, {}), Error);
 }
 
 }  // namespace

@@ -146,6 +146,91 @@ TEST(CellGrid, ASortedFirstBlockStaysInPlace) {
   for (std::uint32_t k = 0; k < first; ++k) EXPECT_EQ(grid.sortedOrder()[k], k);
 }
 
+// Walls (block 0) on the faces of a unit box and sand (block 1) inside it, already in the
+// order of a first sort, as the solver holds them.
+struct SortedScene {
+  Points p;
+  std::vector<std::uint8_t> block;
+  CellGrid grid;
+  explicit SortedScene(std::uint32_t seed) {
+    std::mt19937 g(seed);
+    for (int i = 0; i < 600; ++i) {
+      const double a = uniform(g), b = uniform(g);
+      p.add(a, b, 0.0), block.push_back(0);
+      p.add(a, 0.0, b), block.push_back(0);
+    }
+    p.add(0.0, 0.0, 0.0), block.push_back(0);  // the box's corners
+    p.add(1.0, 1.0, 1.0), block.push_back(0);
+    for (int i = 0; i < 300; ++i) p.add(uniform(g), uniform(g), uniform(g)), block.push_back(1);
+    sortFully();
+  }
+  // A full build, and the particles put in its order (as the solver's permute does).
+  void sortFully() {
+    grid.build(p.x, p.y, p.z, 0.07, block);
+    const auto order = grid.sortedOrder();
+    const auto reorder = [&](auto& v) {
+      auto copy = v;
+      for (std::size_t k = 0; k < v.size(); ++k) v[k] = copy[order[k]];
+    };
+    reorder(p.x), reorder(p.y), reorder(p.z), reorder(block);
+  }
+};
+
+std::vector<std::vector<std::uint32_t>> candidatesOf(const CellGrid& grid) {
+  std::vector<std::vector<std::uint32_t>> out(grid.particleCount());
+  for (std::uint32_t k = 0; k < out.size(); ++k)
+    grid.forEachCandidate(k, [&](std::uint32_t j) { out[k].push_back(j); });
+  return out;
+}
+
+TEST(CellGrid, ResortingTheSecondBlockAloneGivesTheFullBuild) {
+  // The solver's sand moves, some leaves, images are added at the end: re-sorting the sand
+  // alone must give the order, cells and candidates (in their order: the sums' order) of a
+  // full build of the same particles.
+  SortedScene s(11);
+  std::mt19937 g(12);
+  for (std::size_t i = 0; i < s.p.size(); ++i)
+    if (s.block[i] != 0) s.p.x[i] = uniform(g), s.p.z[i] = 0.5 * s.p.z[i];
+  for (int i = 0; i < 40; ++i) s.p.add(uniform(g), uniform(g), 0.9), s.block.push_back(1);
+  for (int i = 0; i < 25; ++i)
+    s.p.x.pop_back(), s.p.y.pop_back(), s.p.z.pop_back(), s.block.pop_back();
+  ASSERT_TRUE(s.grid.rebuildSecondBlock(s.p.x, s.p.y, s.p.z));
+  CellGrid full;
+  full.build(s.p.x, s.p.y, s.p.z, 0.07, s.block);
+  EXPECT_EQ(s.grid.secondBlockBegin(), full.secondBlockBegin());
+  EXPECT_TRUE(std::ranges::equal(s.grid.sortedOrder(), full.sortedOrder()));
+  for (std::uint32_t k = 0; k < s.p.size(); ++k) ASSERT_EQ(s.grid.cellOf(k), full.cellOf(k)) << k;
+  EXPECT_EQ(candidatesOf(s.grid), candidatesOf(full));
+  // A grain beyond the box the walls span grows the grid by a power of two of cells: 0.5 m
+  // beyond is 8 cells of 0.07 m (to 1.56 m), which needs the full build; within them, a
+  // re-sort of the sand is that build again; 0.6 m needs 16 cells, a full build again.
+  s.p.x.back() = 1.5;
+  EXPECT_FALSE(s.grid.rebuildSecondBlock(s.p.x, s.p.y, s.p.z));
+  s.sortFully();
+  s.p.x.back() = 1.55;
+  ASSERT_TRUE(s.grid.rebuildSecondBlock(s.p.x, s.p.y, s.p.z));
+  full.build(s.p.x, s.p.y, s.p.z, 0.07, s.block);
+  EXPECT_TRUE(std::ranges::equal(s.grid.sortedOrder(), full.sortedOrder()));
+  EXPECT_EQ(candidatesOf(s.grid), candidatesOf(full));
+  s.p.x.back() = 1.6;
+  EXPECT_FALSE(s.grid.rebuildSecondBlock(s.p.x, s.p.y, s.p.z));
+}
+
+TEST(CellGrid, TheFirstBlockNearTheSecondIsEveryWallWithinACellOfTheSand) {
+  // Against the cells markCellsNear marks around the sand: the solver's active walls.
+  SortedScene s(21);
+  std::vector<std::uint8_t> near;
+  s.grid.markCellsNear([&](std::uint32_t k) { return s.block[k] != 0; }, near);
+  std::vector<std::uint32_t> expected;
+  for (std::uint32_t k = 0; k < s.grid.secondBlockBegin(); ++k)
+    if (near[s.grid.cellOf(k)] != 0) expected.push_back(k);
+  std::vector<std::uint32_t> walls;
+  s.grid.firstBlockNearSecond(walls);
+  EXPECT_EQ(walls, expected);
+  EXPECT_GT(expected.size(), 100u);                       // not vacuous: the sand fills the box
+  EXPECT_LT(expected.size(), s.grid.secondBlockBegin());  // nor every wall
+}
+
 TEST(CellGrid, FindsEveryPairOnCellEdges) {
   // Points exactly on multiples of the cell size from the grid origin (the lowest point), and
   // one ulp either side, where truncation of (x - origin)/cell picks the neighbouring cell.

@@ -162,6 +162,28 @@ void ParticleSet::keep(std::span<const std::uint32_t> kept) {
   size_ = n;
 }
 
+void ParticleSet::keepFirstAnd(std::size_t first, std::span<const std::uint32_t> kept_after) {
+  if (first > size_) throw Error("more particles kept than the set holds");
+  std::uint32_t previous = 0;
+  for (std::size_t i = 0; i < kept_after.size(); ++i) {
+    const std::uint32_t k = kept_after[i];
+    if (k < first || k >= size_ || (i > 0 && k <= previous))
+      throw Error("kept particles after the first must be ascending and in range");
+    previous = k;
+  }
+  const std::size_t n = first + kept_after.size();
+  // kept_after[i] >= first + i: a forward copy reads nothing it wrote.
+  const auto compact = [&](auto& c) {
+    for (std::size_t i = 0; i < kept_after.size(); ++i) c[first + i] = c[kept_after[i]];
+    c.resize(n);
+  };
+  for (auto& f : f64_)
+    for (auto& c : f) compact(c);
+  for (auto& f : i32_)
+    for (auto& c : f) compact(c);
+  size_ = n;
+}
+
 void ParticleSet::append(const ParticleSet& other) {
   const std::size_t old = size_;
   resize(old + other.size());

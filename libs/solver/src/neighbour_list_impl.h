@@ -16,12 +16,18 @@ void NeighbourList::build(const CellGrid& grid, const double* x, const double* y
   const double r2max = radius * radius;
   const int threads = std::min(omp_get_max_threads(), 255);
   per_thread_.resize(static_cast<std::size_t>(threads));
+  // Below `from`: empty lists in thread 0's buffer, ending where its first particle's begin
+  // (already so where the last build had the same `from`: the solver's walls).
+  const std::int64_t start = std::min<std::int64_t>(from, n);
+  const bool below_kept = static_cast<std::int64_t>(empty_below_) == start &&
+                          static_cast<std::int64_t>(begin_.size()) >= start;
   begin_.resize(static_cast<std::size_t>(n));
   owner_.resize(static_cast<std::size_t>(n));
-  // Below `from`: empty lists in thread 0's buffer, ending where its first particle's begin.
-  const std::int64_t start = std::min<std::int64_t>(from, n);
-  std::fill(begin_.begin(), begin_.begin() + start, 0u);
-  std::fill(owner_.begin(), owner_.begin() + start, std::uint8_t{0});
+  if (!below_kept) {
+    std::fill(begin_.begin(), begin_.begin() + start, 0u);
+    std::fill(owner_.begin(), owner_.begin() + start, std::uint8_t{0});
+  }
+  empty_below_ = static_cast<std::uint32_t>(start);
 #pragma omp parallel num_threads(threads)
   {
     const auto t = static_cast<std::uint8_t>(omp_get_thread_num());

@@ -139,59 +139,62 @@ void Solver::sortParticles() {
   derivatives_current_ = false;
   if (!params_.symmetry_planes.empty()) makeMirrorImages();
   // Walls in the grid's first block, sand in the second (CellGrid): walls never move, so
-  // after the first sort only the sand is permuted.
-  {
+  // after the first sort only the sand is permuted, and the grid re-sorts the sand alone
+  // while the walls keep their cells (rebuildSecondBlock: all particles within the box).
+  // Nothing in a sort then walks every wall.
+  const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
+             z = particles_.f64(field::kPosition, 2);
+  const bool walls_only_kept = walls_settled_ && grid_.rebuildSecondBlock(x, y, z);
+  if (!walls_only_kept) {
     const auto k = particles_.i32(field::kKind);
     sort_block_.resize(k.size());
     std::transform(k.begin(), k.end(), sort_block_.begin(),
                    [](std::int32_t value) { return std::uint8_t{value == kSand}; });
+    grid_.build(x, y, z, cell_size_, sort_block_);
   }
-  grid_.build(particles_.f64(field::kPosition, 0), particles_.f64(field::kPosition, 1),
-              particles_.f64(field::kPosition, 2), cell_size_, sort_block_);
   particles_.permute(grid_.sortedOrder());
-  auto k = particles_.i32(field::kKind);
-  auto& kind = fields_.kind;
-  std::transform(k.begin(), k.end(), kind.begin(),
-                 [](std::int32_t value) { return static_cast<std::uint8_t>(value); });
   const std::uint32_t sand_begin = grid_.secondBlockBegin();
-  // Wall particles with no sand within a cell take no part in the step: nothing reads them.
-  grid_.markCellsNear([&](std::uint32_t j) { return kind[j] == kSand; }, cells_near_sand_);
-  // Sand always; walls only where sand may reach them: the step's particles, and the ones
+  const std::size_t first_changed = walls_only_kept ? sand_begin : 0;
+  {
+    const auto k = particles_.i32(field::kKind);
+    std::transform(k.begin() + static_cast<std::ptrdiff_t>(first_changed), k.end(),
+                   fields_.kind.begin() + static_cast<std::ptrdiff_t>(first_changed),
+                   [](std::int32_t value) { return static_cast<std::uint8_t>(value); });
+  }
+  const auto& kind = fields_.kind;
+  walls_settled_ = true;
+  // Sand always; walls only where sand may reach them (wall particles with no sand within a
+  // cell take no part in the step: nothing reads them): the step's particles, and the ones
   // given neighbour lists. In cell order, walls and sand merged (a wall before the sand of
   // its cell), as NeighbourList::colour cuts them into chunks of neighbouring cells.
+  grid_.firstBlockNearSecond(active_walls_);
   active_.clear();
   {
     const auto n = static_cast<std::uint32_t>(kind.size());
-    std::uint32_t w = 0, p = sand_begin;
-    const auto next_wall = [&] {
-      while (w < sand_begin && cells_near_sand_[grid_.cellOf(w)] == 0) ++w;
-    };
-    next_wall();
-    while (w < sand_begin || p < n) {
-      if (p >= n || (w < sand_begin && grid_.cellOf(w) <= grid_.cellOf(p))) {
-        active_.push_back(w++);
-        next_wall();
-      } else {
+    std::size_t w = 0;
+    std::uint32_t p = sand_begin;
+    const std::size_t nw = active_walls_.size();
+    while (w < nw || p < n) {
+      if (p >= n || (w < nw && grid_.cellOf(active_walls_[w]) <= grid_.cellOf(p)))
+        active_.push_back(active_walls_[w++]);
+      else
         active_.push_back(p++);
-      }
     }
   }
-  // Walls never move, so a wall's half-step position is its position, set here once per sort
-  // for every wall (a summed density of an active wall reads walls beyond the active cells);
+  // Walls never move, so a wall's half-step position is its position, set at a sort that
+  // moved the walls (a summed density of an active wall reads walls beyond the active cells);
   // the predictor writes the sand's.
-  {
-    const auto x = particles_.f64(field::kPosition, 0), y = particles_.f64(field::kPosition, 1),
-               z = particles_.f64(field::kPosition, 2);
-    std::copy(x.begin(), x.end(), fields_.half_x.begin());
-    std::copy(y.begin(), y.end(), fields_.half_y.begin());
-    std::copy(z.begin(), z.end(), fields_.half_z.begin());
-  }
-  check_all_ = true;
+  std::copy(x.begin() + static_cast<std::ptrdiff_t>(first_changed), x.end(),
+            fields_.half_x.begin() + static_cast<std::ptrdiff_t>(first_changed));
+  std::copy(y.begin() + static_cast<std::ptrdiff_t>(first_changed), y.end(),
+            fields_.half_y.begin() + static_cast<std::ptrdiff_t>(first_changed));
+  std::copy(z.begin() + static_cast<std::ptrdiff_t>(first_changed), z.end(),
+            fields_.half_z.begin() + static_cast<std::ptrdiff_t>(first_changed));
   ++phases_.sorts;
   drift_ = 0;
   // The images' particles, then who sleeps (solver_sleep.cpp: an image sleeps with its
   // particle), before the lists that leave out pairs of two sleepers.
-  if (!params_.symmetry_planes.empty()) findImageSources();
+  if (!params_.symmetry_planes.empty()) findImageSources(walls_only_kept);
   updateSleep();
   const bool sleep = !sleeping_.empty();
   // Half lists: each pair is listed once, by its owner (solver_passes.cpp evaluates it once

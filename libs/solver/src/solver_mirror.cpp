@@ -59,20 +59,23 @@ void Solver::declareMirrorImages() {
 
 void Solver::makeMirrorImages() {
   const auto& planes = params_.symmetry_planes;
+  // Images are sand: with the walls settled ahead of it (sortParticles) only the sand block
+  // is walked here.
+  const std::size_t first = walls_settled_ ? grid_.secondBlockBegin() : 0;
   {
     const auto mirror_of = particles_.i32(field::kMirrorOf);
     std::vector<std::uint32_t> real;
-    real.reserve(particles_.size());
-    for (std::size_t i = 0; i < particles_.size(); ++i)
+    real.reserve(particles_.size() - first);
+    for (std::size_t i = first; i < particles_.size(); ++i)
       if (mirror_of[i] < 0) real.push_back(static_cast<std::uint32_t>(i));
-    if (real.size() != particles_.size()) particles_.keep(real);
+    if (first + real.size() != particles_.size()) particles_.keepFirstAnd(first, real);
   }
   // A grain that crossed a plane (pressed through by its images) is replaced by its image,
   // which is on the simulated side: the same grain of the whole scene.
   const auto kind = particles_.i32(field::kKind);
   for (const auto& plane : planes) {
     auto coord = particles_.f64(field::kPosition, plane.axis);
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
+    for (std::size_t i = first; i < particles_.size(); ++i) {
       if (kind[i] != kSand || plane.side * (coord[i] - plane.position) >= 0) continue;
       for (const auto& spec : particles_.fields()) {
         if (spec.type != FieldType::Float64) continue;
@@ -95,7 +98,7 @@ void Solver::makeMirrorImages() {
     const auto coord = particles_.f64(field::kPosition, planes[k].axis);
     const auto kinds = particles_.i32(field::kKind);
     std::vector<std::uint32_t> sources;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
+    for (std::size_t i = first; i < particles_.size(); ++i)
       if (kinds[i] == kSand && planes[k].side * (coord[i] - planes[k].position) < band)
         sources.push_back(static_cast<std::uint32_t>(i));
     appendMirrorImages(particles_, sources, planes, k);
@@ -103,7 +106,9 @@ void Solver::makeMirrorImages() {
   resizeScratch();
 }
 
-void Solver::findImageSources() {
+// sorted_again: this sort moved the sand only (the walls kept their indices, and so the
+// pairs of wall_images_).
+void Solver::findImageSources(bool sand_only_sorted) {
   const std::size_t n = particles_.size();
   const auto mirror_of = particles_.i32(field::kMirrorOf);
   const auto id = particles_.i32(field::kId);
@@ -111,22 +116,36 @@ void Solver::findImageSources() {
   images_.clear();
   image_source_.clear();
   image_mask_.clear();
-  std::int32_t max_id = -1;
-  for (std::size_t i = 0; i < n; ++i)
-    if (mirror_of[i] < 0) max_id = std::max(max_id, id[i]);
-  std::vector<std::uint32_t> index_of(static_cast<std::size_t>(max_id + 1), ~0u);
-  for (std::size_t i = 0; i < n; ++i)
-    if (mirror_of[i] < 0) index_of[static_cast<std::size_t>(id[i])] = static_cast<std::uint32_t>(i);
-  if (!wall_images_found_) findWallImages();
-  wall_images_.clear();
-  for (const auto& [behind, front] : wall_image_ids_) {
-    wall_images_.push_back(index_of[static_cast<std::size_t>(behind)]);
-    wall_images_.push_back(index_of[static_cast<std::size_t>(front)]);
+  // index_of_id_[id] is the index of the real particle of that id: every particle's after a
+  // full sort (the walls' for wall_images_), the sand's after a sort of the sand only.
+  const std::size_t first = sand_only_sorted ? grid_.secondBlockBegin() : 0;
+  if (!sand_only_sorted) {
+    std::int32_t max_id = -1;
+    for (std::size_t i = 0; i < n; ++i)
+      if (mirror_of[i] < 0) max_id = std::max(max_id, id[i]);
+    index_of_id_.assign(static_cast<std::size_t>(max_id + 1), ~0u);
   }
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = first; i < n; ++i)
+    if (mirror_of[i] < 0) {
+      if (static_cast<std::size_t>(id[i]) >= index_of_id_.size())
+        index_of_id_.resize(static_cast<std::size_t>(id[i]) + 1, ~0u);
+      index_of_id_[static_cast<std::size_t>(id[i])] = static_cast<std::uint32_t>(i);
+    }
+  if (!sand_only_sorted) {
+    const auto& index_of = index_of_id_;
+    if (!wall_images_found_) findWallImages();
+    wall_images_.clear();
+    for (const auto& [behind, front] : wall_image_ids_) {
+      wall_images_.push_back(index_of[static_cast<std::size_t>(behind)]);
+      wall_images_.push_back(index_of[static_cast<std::size_t>(front)]);
+    }
+  }
+  const auto& index_of = index_of_id_;
+  for (std::size_t i = first; i < n; ++i) {
     if (mirror_of[i] < 0) continue;
     const auto source = static_cast<std::size_t>(mirror_of[i]);
-    if (source >= index_of.size() || index_of[source] == ~0u)
+    if (source >= index_of.size() || index_of[source] == ~0u || index_of[source] >= n ||
+        id[index_of[source]] != mirror_of[i])
       throw Error("solver: a mirror image's particle (id " + std::to_string(mirror_of[i]) +
                   ") is not in the scene");
     std::uint8_t mask = 0;

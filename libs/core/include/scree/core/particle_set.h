@@ -51,6 +51,9 @@ class ParticleSet {
   // removes a particle that left the domain when the user chose guards.action: warn. An
   // ascending list is applied in place from the first particle that goes.
   void keep(std::span<const std::uint32_t> kept);
+  // Keeps particles [0, first) as they are and, of the rest, those listed (ascending, each at
+  // least first): keep() without listing a prefix known to stay (the solver's walls).
+  void keepFirstAnd(std::size_t first, std::span<const std::uint32_t> kept_after);
   // Appends the particles of another set with the same fields (matched by name).
   void append(const ParticleSet& other);
 

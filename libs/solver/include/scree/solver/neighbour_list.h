@@ -77,6 +77,7 @@ class NeighbourList {
   std::vector<std::uint32_t> begin_;        // offset of particle k's entries in its thread's buffer
   std::vector<std::uint8_t> owner_;         // the thread whose buffer holds particle k's entries
   std::vector<std::size_t> last_size_;      // entries per thread at the last build
+  std::uint32_t empty_below_ = ~0u;         // particles below it got empty lists (last build)
   std::vector<std::uint32_t> chunk_begin_;  // owner index where each chunk starts, then the end
   int colours_ = 1;                         // chunk q has colour q % colours_
 };

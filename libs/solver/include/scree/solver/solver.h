@@ -119,7 +119,7 @@ class Solver {
   // reach of a plane, made at each sort, and their state refreshed from their particles'.
   void declareMirrorImages();
   void makeMirrorImages();
-  void findImageSources();
+  void findImageSources(bool sand_only_sorted);
   void findWallImages();  // once: wall_image_ids_
   void refreshMirrorImages(const State& s);
   // Sleeping sand (solver_sleep.cpp): its fields, the decision at each sort, and the quiet
@@ -146,14 +146,17 @@ class Solver {
   IntegratorVariant integrator_;
   CellGrid grid_;
   NeighbourList neighbours_;
-  std::vector<std::uint8_t> cells_near_sand_;  // per cell, after each sort
+  std::vector<std::uint32_t> active_walls_;  // walls in cells near sand, after each sort
   // The particles a step works on, after each sort: the sand and the walls in cells near it,
   // in cell order (walls and sand merged: sortParticles). The others are walls that no list reads
   // and whose state cannot change, so every per-particle pass skips them; a scene's far walls (a
   // long panel, a wide plane) then cost only their share of the sort.
   std::vector<std::uint32_t> active_;
   std::vector<std::uint8_t> sort_block_;  // the grid block of each particle (sand 1) at a sort
-  bool check_all_ = true;  // the next guard check covers every particle (set by each sort)
+  // Particles [0, grid_.secondBlockBegin()) are the walls, in the grid's sorted order, since
+  // the last sort: the next sort re-sorts the sand only (CellGrid::rebuildSecondBlock).
+  bool walls_settled_ = false;
+  bool check_all_ = true;  // the next guard check covers every particle (the first step's)
   StepFields fields_;
   bool summation_ = true;  // density_model summation
   // artificial_stress: epsilon > 0: its epsilon, the exponent n, and 1/W(dp) for f = W/W(dp).
@@ -179,6 +182,7 @@ class Solver {
   // it is mirrored across (bit k: plane k), and per particle 1 for an image.
   std::vector<std::uint32_t> images_, image_source_;
   std::vector<std::uint8_t> image_mask_, image_;
+  std::vector<std::uint32_t> index_of_id_;  // findImageSources: a real particle's index by id
   // Walls behind a plane that mirror a wall in front (pairs: index of the one behind, index of
   // the one in front, after the last sort), found once by id (walls do not move).
   std::vector<std::uint32_t> wall_images_;
