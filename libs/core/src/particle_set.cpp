@@ -77,9 +77,9 @@ std::span<const std::int32_t> ParticleSet::i32(std::string_view name, int compon
   return componentOf(i32_[k], specs_[k], component, specs_[k].type == FieldType::Int32);
 }
 
-// Cycle by cycle: new[j] = old[order[j]] along each cycle of the permutation, one saved value
-// per cycle. The solver sorts every few steps and particles change cells rarely in between, so
-// most particles are fixed points and the cycles are short and local.
+// Over the span [first, last) that moves (the solver's sand, behind its walls, which stay):
+// new[j] = old[order[j]] gathered into one column of scratch and copied back, column by
+// column; order is checked to be a permutation first, with a bit per particle of the span.
 void ParticleSet::permute(std::span<const std::uint32_t> order) {
   const std::size_t n = size_;
   if (order.size() != n) throw Error("permutation size does not match the particle count");
@@ -90,37 +90,25 @@ void ParticleSet::permute(std::span<const std::uint32_t> order) {
   if (first == last) return;
   const std::size_t span = last - first;
   moved_.assign((span + 63) / 64, 0);
-  const auto bit = [&](std::size_t k) {
-    return (moved_[(k - first) / 64] >> ((k - first) % 64)) & 1u;
-  };
-  const auto mark = [&](std::size_t k) {
-    moved_[(k - first) / 64] |= std::uint64_t{1} << ((k - first) % 64);
-  };
   for (std::size_t i = first; i < last; ++i) {
     const std::uint32_t k = order[i];
-    if (k < first || k >= last || bit(k)) throw Error("particle reordering is not a permutation");
-    mark(k);
+    if (k < first || k >= last) throw Error("particle reordering is not a permutation");
+    std::uint64_t& word = moved_[(k - first) / 64];
+    const std::uint64_t bit = std::uint64_t{1} << ((k - first) % 64);
+    if (word & bit) throw Error("particle reordering is not a permutation");
+    word |= bit;
   }
-  const auto apply = [&](auto& column) {
-    std::fill(moved_.begin(), moved_.end(), 0);
-    for (std::size_t start = first; start < last; ++start) {
-      if (order[start] == start || bit(start)) continue;
-      const auto saved = column[start];
-      std::size_t j = start;
-      for (;;) {
-        mark(j);
-        const std::size_t from = order[j];
-        if (from == start) break;
-        column[j] = column[from];
-        j = from;
-      }
-      column[j] = saved;
-    }
+  const auto apply = [&](auto& column, auto& scratch) {
+    scratch.resize(span);
+    for (std::size_t i = first; i < last; ++i) scratch[i - first] = column[order[i]];
+    std::copy(scratch.begin(), scratch.end(), column.begin() + static_cast<std::ptrdiff_t>(first));
   };
+  std::vector<double> scratch_d;
+  std::vector<std::int32_t> scratch_i;
   for (auto& f : f64_)
-    for (auto& c : f) apply(c);
+    for (auto& c : f) apply(c, scratch_d);
   for (auto& f : i32_)
-    for (auto& c : f) apply(c);
+    for (auto& c : f) apply(c, scratch_i);
 }
 
 void ParticleSet::keep(std::span<const std::uint32_t> kept) {

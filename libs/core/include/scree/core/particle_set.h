@@ -42,10 +42,10 @@ class ParticleSet {
   std::span<std::int32_t> i32(std::string_view name, int component = 0);
   std::span<const std::int32_t> i32(std::string_view name, int component = 0) const;
 
-  // Reorders every field: new particle i is old particle order[i]. In place (no copy of a
-  // field: a bit per particle of scratch), throws unless order is a permutation. Only the
-  // span between the first and the last particle that moves is touched: the solver keeps its
-  // walls, which never move, in an unchanged block at the front.
+  // Reorders every field: new particle i is old particle order[i]; throws unless order is a
+  // permutation. Only the span between the first and the last particle that moves is
+  // touched, through one column of scratch that size: the solver keeps its walls, which
+  // never move, in an unchanged block at the front, and moves only its sand.
   void permute(std::span<const std::uint32_t> order);
   // Keeps only the particles listed (new particle i is old particle kept[i]): how the solver
   // removes a particle that left the domain when the user chose guards.action: warn. An
