@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <string>
 
 #include "scree/core/particle_set.h"
 #include "scree/core/run_parameters.h"
@@ -66,6 +67,54 @@ TEST(CoulombWall, AGrainBesideAOneParticleStakeIsPushedAwayFromIt) {
 TEST(CoulombWall, ThePushBesideAStakeIsSymmetric) {
   const Push plus = pushBesideAStake(0.9), minus = pushBesideAStake(-0.9);
   EXPECT_NEAR(plus.vy, -minus.vy, 1e-12 * std::abs(plus.vy));
+}
+
+// The load by wall that sphrun records every step (Solver::wallForceByWall, which gives a
+// sand particle's whole reaction to its wall where all its walls share one id) against the
+// frames' per-particle wall_force summed by wall (the reactions shared by kernel weight): a
+// block of sand in the corner of a floor (wall 0) and a side wall (wall 1), gravity tilted
+// against the side, with friction, so that grains touch one wall, the other, or both. The
+// same forces in another order: 1e-9 of the weight.
+TEST(CoulombWall, TheLoadByWallIsTheSumOfTheWallParticlesReactions) {
+  const double dp = 0.01;
+  RunParameters p = baseParameters(dp, DensityModel::continuity);
+  p.boundary_model = WallModel::coulomb;
+  p.wall_friction_angle = 0.4;
+  p.wall_names = {"floor", "side"};
+  p.gravity = {-4.0, 0, -9.0};
+  ParticleSet set;
+  addStandardFields(set);
+  set.addField({std::string(field::kWallForce), FieldType::Float64, 3, "N", true, false});
+  const double mass = latticeMass(p);
+  for (int i = -3; i < 10; ++i)
+    for (int j = -3; j < 10; ++j)
+      for (int k = -3; k < 8; ++k) {
+        const bool floor = k < 0, side = i < 0 && !floor;
+        const bool sand = !floor && !side && i < 6 && j >= 0 && j < 6 && k < 6;
+        if (!floor && !side && !sand) continue;
+        addParticle(set, p, mass, (i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp,
+                    sand ? kSand : kWall);
+        if (side) set.i32(field::kWallId)[set.size() - 1] = 1;
+      }
+  Solver solver(p, set);
+  for (int s = 0; s < 60; ++s) solver.step();
+  const auto by_wall = solver.wallForceByWall();
+  solver.updateDerivedFields();
+  double summed[2][3] = {};
+  const auto wall = set.i32(field::kWallId);
+  for (std::size_t i = 0; i < set.size(); ++i)
+    if (set.i32(field::kKind)[i] != kSand)
+      for (int c = 0; c < 3; ++c) summed[wall[i]][c] += set.f64(field::kWallForce, c)[i];
+  const double weight = 36 * 6 * mass * std::sqrt(4.0 * 4.0 + 9.0 * 9.0);
+  ASSERT_EQ(by_wall.size(), 2u);
+  for (int w = 0; w < 2; ++w)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(by_wall[static_cast<std::size_t>(w)][static_cast<std::size_t>(c)], summed[w][c],
+                  1e-9 * weight)
+          << p.wall_names[static_cast<std::size_t>(w)] << " component " << c;
+  // Not vacuous: each wall carries a good part of the weight.
+  EXPECT_LT(summed[0][2], -0.2 * weight);
+  EXPECT_LT(summed[1][0], -0.1 * weight);
 }
 
 }  // namespace

@@ -323,6 +323,19 @@ void Solver::step() {
 std::vector<std::array<double, 3>> Solver::wallForceByWall() {
   std::vector<std::array<double, 3>> out(params_.wall_names.size(), {0.0, 0.0, 0.0});
   if (!derivatives_current_) return out;
+  // A wall model that writes the reactions itself may sum them by wall at less cost.
+  const State now = currentState();
+  const bool summed = std::visit(
+      [&](const auto& kernel, const auto& wall) {
+        if constexpr (requires { wall.forceByWall(wallPassContext(now), kernel, out); }) {
+          wall.forceByWall(wallPassContext(now), kernel, out);
+          return true;
+        } else {
+          return false;
+        }
+      },
+      kernel_, wall_);
+  if (summed) return out;
   writeWallReactions();
   const auto mass = particles_.f64(field::kMass);
   const auto wall = particles_.i32(field::kWallId);

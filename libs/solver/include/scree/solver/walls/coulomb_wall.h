@@ -35,6 +35,7 @@
 // (wallReactions) are the opposite of what the sand felt: the normal push and the friction,
 // shared among each particle's walls by kernel weight.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -57,25 +58,33 @@ class CoulombWall {
   struct Owner {
     double fx = 0, fy = 0, fz = 0;  // sum over walls of m_j f: the walls' force per unit mass
     double nx = 0, ny = 0, nz = 0;  // -sum over walls of V_j grad_i W_ij
+    double weight = 0;              // sum over walls of W_ij
+    std::int32_t wall = kNoWall;    // the id of every wall it touches, or kMixedWalls
   };
+  static constexpr std::int32_t kNoWall = -2, kMixedWalls = -1;
   static constexpr bool kPairReactions = false;
   static constexpr bool kWallsInVelocityGradient = false;
 
   void resize(std::size_t n) {
     for (auto* v : {&push_, &nx_, &ny_, &nz_, &load_, &weight_, &capacity_, &normal_load_,
-                    &friction_x_, &friction_y_, &friction_z_})
+                    &friction_x_, &friction_y_, &friction_z_, &total_weight_})
       v->resize(n);
+    only_wall_.resize(n);
   }
-  std::size_t bytesPerParticle() const { return 11 * sizeof(double); }
-  void beginPass(const ParticleSet&) {}
+  std::size_t bytesPerParticle() const { return 12 * sizeof(double) + sizeof(std::int32_t); }
+  void beginPass(const ParticleSet& set) { wall_id_ = set.i32(field::kWallId).data(); }
   Owner beginOwner(const WallOwner&) const { return {}; }
   void wallStress(Owner&, PairSums&, double*, const WallPair&) const {}
   template <class Kernel>
-  void wallForce(Owner& o, PairSums&, const PairForce& f, const WallPair& p, const Kernel&) const {
+  void wallForce(Owner& o, PairSums&, const PairForce& f, const WallPair& p,
+                 const Kernel& kernel) const {
     o.fx += p.m_j * f.x, o.fy += p.m_j * f.y, o.fz += p.m_j * f.z;
     o.nx -= p.volume_j * p.gx;
     o.ny -= p.volume_j * p.gy;
     o.nz -= p.volume_j * p.gz;
+    o.weight += kernel.value(p.r);
+    const std::int32_t id = wall_id_[p.j];
+    o.wall = o.wall == kNoWall || o.wall == id ? id : kMixedWalls;
   }
   // The walls' force along the normal goes to the owner's sum and is kept as its push (per
   // unit mass, signed); where the normal vanishes (a particle midway between two walls) the
@@ -97,6 +106,8 @@ class CoulombWall {
     }
     push_[owner.i] = push;
     nx_[owner.i] = wnx, ny_[owner.i] = wny, nz_[owner.i] = wnz;
+    total_weight_[owner.i] = o.weight;
+    only_wall_[owner.i] = o.wall;
   }
   // The walls' loads from the sand's pushes, then each sand particle's friction capacity.
   template <class Kernel>
@@ -113,7 +124,7 @@ class CoulombWall {
       c.lists.forEachOwnerColoured([&](std::uint32_t a) {
         const std::uint32_t i = c.active[a];
         if (c.kind[i] != kSand || push_[i] == 0.0) return;
-        const double total = forEachWall(c, kernel, i, [](std::uint32_t, double) {});
+        const double total = total_weight_[i];  // the pair pass's sum of W_ij over walls
         if (!(total > 0)) return;
         const double share = c.mass[i] * push_[i] / total;
         forEachWall(c, kernel, i, [&](std::uint32_t j, double w) {
@@ -196,6 +207,33 @@ class CoulombWall {
       });
     }
   }
+  // The sum of the walls' reactions by wall id (wallReactions summed over each wall's
+  // particles, m_j a_j), into out (one entry per id): where all a sand particle's walls in the
+  // last evaluation have one id, its whole reaction goes to that wall, with no weights to form.
+  template <class Kernel>
+  void forceByWall(const WallPassContext& c, const Kernel& kernel,
+                   std::vector<std::array<double, 3>>& out) const {
+    const auto add = [&](std::int32_t wall, double m, double fx, double fy, double fz) {
+      const auto w = static_cast<std::size_t>(wall);
+      if (w >= out.size()) out.resize(w + 1, {0.0, 0.0, 0.0});
+      out[w][0] -= m * fx, out[w][1] -= m * fy, out[w][2] -= m * fz;
+    };
+    for (const std::uint32_t i : c.active) {
+      if (c.kind[i] != kSand || (c.image && c.image[i]) || only_wall_[i] == kNoWall) continue;
+      const double fx = push_[i] * nx_[i] + friction_x_[i];
+      const double fy = push_[i] * ny_[i] + friction_y_[i];
+      const double fz = push_[i] * nz_[i] + friction_z_[i];
+      if (only_wall_[i] >= 0) {
+        add(only_wall_[i], c.mass[i], fx, fy, fz);
+        continue;
+      }
+      const double total = forEachWall(c, kernel, i, [](std::uint32_t, double) {});
+      if (!(total > 0)) continue;
+      forEachWall(c, kernel, i, [&](std::uint32_t j, double w) {
+        add(c.wall_id[j], c.mass[i] * w / total, fx, fy, fz);
+      });
+    }
+  }
 
  private:
   // Calls f(j, W_ij) for each wall particle j within the support of sand particle i; returns
@@ -229,6 +267,11 @@ class CoulombWall {
   // friction the last kick applied (per unit mass).
   std::vector<double> push_, nx_, ny_, nz_, load_, weight_, capacity_, normal_load_;
   std::vector<double> friction_x_, friction_y_, friction_z_;
+  // A sand particle's sum of W_ij over its walls, and the one wall id they share (kNoWall,
+  // kMixedWalls), in the last pair pass.
+  std::vector<double> total_weight_;
+  std::vector<std::int32_t> only_wall_;
+  const std::int32_t* wall_id_ = nullptr;  // the particles' wall ids, for the pair pass
 };
 
 static_assert(WallModelType<CoulombWall>);
