@@ -16,9 +16,16 @@
 namespace scree::solver {
 namespace {
 
-// No particle moves by more than kStepTravel * support / 2 in one step (a time step bound in
-// stableTimeStep): the wall-crossing check relies on it (solver_guards.cpp).
+// How far a particle may move in one step (time step bounds in stableTimeStep). Where the
+// integrator does not know the next step's travel before it (the predictor-corrector), no
+// particle moves by more than kStepTravel * support / 2, which the lists' rebuild rule adds for
+// the coming step (Solver::step). Where it does (the leapfrog: dt |v^n+1/2| is set by the
+// step before), the rule takes that travel, and the bound, kKnownStepTravel * support, only
+// keeps one step within the smallest skin (0.05: two particles closing by 0.04 support, with
+// room for the step's change of speed) and 8 steps within 0.4 dp of the wall-crossing check's
+// 2 dp band (solver_guards.cpp).
 constexpr double kStepTravel = 0.025;
+constexpr double kKnownStepTravel = 0.02;
 
 }  // namespace
 
@@ -270,8 +277,11 @@ double Solver::stableTimeStep(const State& s, const Derivatives& d) {
   const double vmax = std::sqrt(vmax2), amax = std::sqrt(amax2);
   double dt = params_.cfl * h_ / (sound_speed_ + vmax);
   if (amax > 0) dt = std::min(dt, params_.force_cfl * std::sqrt(h_ / amax));
-  // No particle may travel more than kStepTravel * support / 2 within one step.
-  if (vmax > 0) dt = std::min(dt, kStepTravel * support_ / (2.0 * vmax));
+  // The travel of one step (kStepTravel above).
+  const bool travel_known = std::visit(
+      [](const auto& integrator) { return integrator.knowsNextStepTravel(); }, integrator_);
+  const double step_travel = (travel_known ? kKnownStepTravel : 0.5 * kStepTravel) * support_;
+  if (vmax > 0) dt = std::min(dt, step_travel / vmax);
   stats_.max_speed = vmax;
   stats_.max_acceleration = amax;
   stats_.kinetic_energy = ke;
@@ -298,7 +308,12 @@ double Solver::applyReturnMap(double rho, Sym6& dev) const {
 
 void Solver::step() {
   const double t0 = wallSeconds();
-  if (!lists_current_ || 2.0 * drift_ + kStepTravel * support_ > params_.list_skin * support_) {
+  // Rebuild before a pair can close by more than the skin: what the particles have moved
+  // since the last rebuild, and the coming step's travel (the integrator's, where it knows it).
+  const double next_travel =
+      std::visit([](const auto& integrator) { return integrator.nextStepTravel(); }, integrator_);
+  const double closing = next_travel >= 0 ? 2.0 * next_travel : kStepTravel * support_;
+  if (!lists_current_ || 2.0 * drift_ + closing > params_.list_skin * support_) {
     if (outflow_pending_) removeOutside();
     sortParticles();
   }

@@ -20,9 +20,10 @@ namespace scree::solver {
 namespace {
 
 // The wall-crossing check runs on steps 1, 1 + N, 1 + 2N, ... A step moves no particle by more
-// than kStepTravel * support / 2 = 0.03 dp (the time step bound in stableTimeStep), so in N = 8
-// steps a grain moves at most 0.25 dp, while the band where a crossing grain is caught is
-// some 2 dp deep (see wallCrossings): it cannot slip through between two checks.
+// than 0.03 dp (predictor-corrector) or 0.05 dp (leapfrog) at h = 1.2 dp (the time step bounds
+// in stableTimeStep), so in N = 8 steps a grain moves at most 0.25 or 0.4 dp, while the band
+// where a crossing grain is caught is some 2 dp deep (see wallCrossings): it cannot slip
+// through between two checks.
 constexpr long kWallCheckEvery = 8;
 // Events printed in full per guard when warning; the rest are counted (frame lines, summary).
 constexpr long kWarningsPrinted = 3;

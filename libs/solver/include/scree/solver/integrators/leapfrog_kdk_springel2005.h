@@ -62,6 +62,11 @@ class LeapfrogKdk_Springel2005 {
     add(kHalfDensity, 1, "kg/m^3");
     add(kHalfStress, 6, "Pa");
   }
+  // How far any particle moves in the next step (dt^n+1 |v^n+3/2|, both known since the
+  // opening kick), or a negative number before the first step: the solver rebuilds the lists
+  // on it (Solver::step), so the time step needs no bound on the travel for their sake.
+  double nextStepTravel() const { return next_dt_ > 0 && next_travel_ >= 0 ? next_travel_ : -1.0; }
+  static constexpr bool knowsNextStepTravel() { return true; }
   // dt^n+1 once a step has run (or was restored); empty before the first step.
   IntegratorState runState() const {
     if (!(next_dt_ > 0)) return {};
@@ -95,7 +100,7 @@ class LeapfrogKdk_Springel2005 {
       for (std::size_t i = 0; i < n; ++i) c.copyFrom(cur, i);
       p.evaluate(cur);
       next_dt_ = p.timeStep(cur);
-      openingKick(p, cur, c);
+      next_travel_ = next_dt_ * openingKick(p, cur, c);
     }
     const double dt = next_dt_, hdt = 0.5 * dt;
 
@@ -160,7 +165,7 @@ class LeapfrogKdk_Springel2005 {
 
     // dt^n+1 and the next step's opening kick, while this evaluation's scratch is current.
     next_dt_ = p.timeStep(cur);
-    openingKick(p, half, c);
+    next_travel_ = next_dt_ * openingKick(p, half, c);
   }
 
  private:
@@ -182,15 +187,16 @@ class LeapfrogKdk_Springel2005 {
   };
 
   // q^n+1/2 = q^n + dt^n/2 r^n into the carried fields (dt^n = next_dt_), r^n being the last
-  // evaluation's, which was of state `evaluated`.
+  // evaluation's, which was of state `evaluated`. Returns the largest |v^n+1/2| of the sand.
   template <class Physics>
-  void openingKick(Physics& p, const State& evaluated, const Carried& c) const {
+  double openingKick(Physics& p, const State& evaluated, const Carried& c) const {
     const State cur = p.current();
     const auto& d = p.derivatives();
     const auto& active = p.active();
     const auto na = static_cast<std::int64_t>(active.size());
     const double hdt = 0.5 * next_dt_;
-#pragma omp parallel for schedule(static)
+    double speed2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : speed2)
     for (std::int64_t a = 0; a < na; ++a) {
       const std::uint32_t i = active[static_cast<std::size_t>(a)];
       if (p.asleep(i)) continue;  // its carried state: at rest (solver_sleep.cpp)
@@ -202,15 +208,18 @@ class LeapfrogKdk_Springel2005 {
       double vx = cur.vx[i], vy = cur.vy[i], vz = cur.vz[i];
       p.kick(i, hdt, vx, vy, vz);
       c.vx[i] = vx, c.vy[i] = vy, c.vz[i] = vz;
+      speed2 = std::max(speed2, vx * vx + vy * vy + vz * vz);
       const Sym6 rate = p.stressRate(i, evaluated);
       Sym6 dev;
       for (int k = 0; k < 6; ++k) dev[k] = cur.s[k][i] + hdt * rate[k];
       c.rho[i] = p.updateMaterial(rho, dev);
       for (int k = 0; k < 6; ++k) c.s[k][i] = dev[k];
     }
+    return std::sqrt(speed2);
   }
 
   double next_dt_ = 0;           // dt^n+1 for the next step; 0 before the first
+  double next_travel_ = -1;      // dt^n+1 |v^n+3/2|, the largest (negative: not known)
   bool carried_in_set_ = false;  // the particle set came with the carried fields
 };
 

@@ -32,6 +32,10 @@ class PredictorCorrector_Monaghan1989 {
   explicit PredictorCorrector_Monaghan1989(const RunParameters&) {}
   void declareFields(ParticleSet&) {}
   IntegratorState runState() const { return {}; }
+  // Not known before the step (its time step comes from the state it starts from): the
+  // solver bounds it through the time step instead (Solver::stableTimeStep).
+  double nextStepTravel() const { return -1.0; }
+  static constexpr bool knowsNextStepTravel() { return false; }
   void restoreRunState(const IntegratorState& state) const {
     if (!state.empty())
       throw std::invalid_argument("predictor_corrector: carries no run state, got '" +
