@@ -118,19 +118,10 @@ void ParticleSet::keep(std::span<const std::uint32_t> kept) {
   const std::size_t n = kept.size();
   const bool ascending = std::adjacent_find(kept.begin(), kept.end(),
                                             [](auto a, auto b) { return a >= b; }) == kept.end();
-  if (ascending) {
-    // kept[i] >= i: a forward copy from the first particle that goes reads nothing it wrote.
+  if (ascending) {  // in place, from the first particle that goes
     std::size_t first = 0;
     while (first < n && kept[first] == first) ++first;
-    const auto compact = [&](auto& c) {
-      for (std::size_t i = first; i < n; ++i) c[i] = c[kept[i]];
-      c.resize(n);
-    };
-    for (auto& f : f64_)
-      for (auto& c : f) compact(c);
-    for (auto& f : i32_)
-      for (auto& c : f) compact(c);
-    size_ = n;
+    keepFirstAnd(first, kept.subspan(first));
     return;
   }
   std::vector<double> tmp_d(n);
