@@ -108,8 +108,10 @@ inline double returnMap(const YieldSurface& y, double pressure, Sym6& s) {
 
 // Jaumann rate of the deviatoric stress (SPEC section 2):
 // dS/dt = 2 mu (eps_dot - tr(eps_dot)/3 I) + S omega^T + omega S, with grad v given as
-// L[a][b] = dv_a/dx_b (row-major 9 numbers).
-inline Sym6 jaumannRate(double shear_modulus, const double* L, const Sym6& s) {
+// L[a][b] = dv_a/dx_b (row-major 9 numbers). Always inlined: it runs per particle in the
+// integrators' loops, where GCC's size heuristics may leave it a call (docs/performance.md).
+[[gnu::always_inline]] inline Sym6 jaumannRate(double shear_modulus, const double* L,
+                                               const Sym6& s) {
   const double exx = L[0], eyy = L[4], ezz = L[8];
   const double exy = 0.5 * (L[1] + L[3]), eyz = 0.5 * (L[5] + L[7]), ezx = 0.5 * (L[6] + L[2]);
   // omega_ab = (L_ab - L_ba)/2: w_xy, w_yz, w_zx (antisymmetric)
