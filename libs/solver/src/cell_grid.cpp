@@ -12,16 +12,15 @@ namespace {
 
 constexpr double kHuge = std::numeric_limits<double>::max();
 
+void growBox(double lo[3], double hi[3], double x, double y, double z) {
+  lo[0] = std::min(lo[0], x), hi[0] = std::max(hi[0], x);
+  lo[1] = std::min(lo[1], y), hi[1] = std::max(hi[1], y);
+  lo[2] = std::min(lo[2], z), hi[2] = std::max(hi[2], z);
+}
+
 void growBox(double lo[3], double hi[3], std::span<const double> x, std::span<const double> y,
              std::span<const double> z, std::size_t from, std::size_t to) {
-  for (std::size_t i = from; i < to; ++i) {
-    lo[0] = std::min(lo[0], x[i]);
-    hi[0] = std::max(hi[0], x[i]);
-    lo[1] = std::min(lo[1], y[i]);
-    hi[1] = std::max(hi[1], y[i]);
-    lo[2] = std::min(lo[2], z[i]);
-    hi[2] = std::max(hi[2], z[i]);
-  }
+  for (std::size_t i = from; i < to; ++i) growBox(lo, hi, x[i], y[i], z[i]);
 }
 
 // Stable LSD radix sort of the pairs (key[i], value[i]) by key, in place, 11 bits a pass
@@ -138,11 +137,7 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y,
     first = static_cast<std::uint32_t>(n);
   } else {
     for (std::size_t i = 0; i < n; ++i) {
-      double* l = block[i] != 0 ? lo1 : lo0;
-      double* h = block[i] != 0 ? hi1 : hi0;
-      l[0] = std::min(l[0], x[i]), h[0] = std::max(h[0], x[i]);
-      l[1] = std::min(l[1], y[i]), h[1] = std::max(h[1], y[i]);
-      l[2] = std::min(l[2], z[i]), h[2] = std::max(h[2], z[i]);
+      growBox(block[i] != 0 ? lo1 : lo0, block[i] != 0 ? hi1 : hi0, x[i], y[i], z[i]);
       first += block[i] == 0;
     }
   }
